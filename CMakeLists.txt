@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.20)
+project(e2edrive VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the engine is judged by its speed, and tests run against the same build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Only the C ABI (E2E_API) is exported from libe2edrive.so.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(E2E_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(E2E_WERROR "Treat warnings as errors" OFF)
+option(E2E_BUILD_TESTS "Build the GoogleTest unit tests" ON)
+option(E2E_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+set(E2E_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
+                 -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+if(E2E_WERROR)
+  list(APPEND E2E_WARNINGS -Werror)
+endif()
+
+if(E2E_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+
+# CARLA's maps live beside the repository (../shared/maps); tests skip what needs them when absent.
+set(E2E_SHARED_MAPS_DIR "${CMAKE_SOURCE_DIR}/../shared/maps" CACHE PATH "Folder with CARLA's Town01/Town02 .xodr")
+
+add_subdirectory(core)
+add_subdirectory(capi)
+add_subdirectory(examples)
+if(E2E_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(E2E_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

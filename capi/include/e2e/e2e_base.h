@@ -1,0 +1,64 @@
+/* Versions, status codes, errors and progress: the part of the ABI every object uses. */
+#ifndef E2E_E2E_BASE_H
+#define E2E_E2E_BASE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32)
+#define E2E_API __declspec(dllexport)
+#else
+#define E2E_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define E2E_VERSION_MAJOR 0
+#define E2E_VERSION_MINOR 1
+#define E2E_VERSION_PATCH 0
+/* Bumped on any change that breaks binary compatibility; front ends refuse a different one. */
+#define E2E_ABI_VERSION 1
+
+typedef enum e2e_status {
+  E2E_OK = 0,
+  E2E_ERR_INVALID_ARG = -1,
+  E2E_ERR_IO = -2,
+  E2E_ERR_FORMAT = -3,
+  E2E_ERR_BUFFER_TOO_SMALL = -4,
+  E2E_ERR_BAD_STATE = -5,
+  E2E_ERR_ABI_MISMATCH = -6,
+  E2E_ERR_RENDER = -7,
+  E2E_ERR_OUT_OF_MEMORY = -8,
+  E2E_ERR_INTERNAL = -9
+} e2e_status_t;
+
+/* "E2E_OK", "E2E_ERR_FORMAT", ...; "E2E_ERR_UNKNOWN" for a value that is not a status. */
+E2E_API const char* e2e_status_string(e2e_status_t status);
+
+/* What went wrong in the last failed call on this thread ("" after a successful one). Valid until
+ * the next e2e_ call on the same thread. */
+E2E_API const char* e2e_last_error(void);
+
+E2E_API const char* e2e_version_string(void);
+E2E_API uint32_t e2e_abi_version(void);
+
+/* Progress of long work. Returned by value into the callback; valid only during the call. */
+typedef struct e2e_progress {
+  uint32_t struct_size;
+  const char* stage;   /* "collect", "train", "evaluate", ... */
+  uint64_t done;       /* units finished */
+  uint64_t total;      /* units planned, 0 when unknown */
+  double elapsed_s;
+  const char* message; /* optional detail, never NULL */
+} e2e_progress_t;
+
+/* Return non-zero to cancel; the call then ends with E2E_ERR_BAD_STATE ("cancelled"). */
+typedef int (*e2e_progress_fn)(void* user, const e2e_progress_t* progress);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,62 @@
+#pragma once
+// Every exported function runs its body through api_call(): C++ exceptions never cross the ABI,
+// each becomes a status and a thread-local message for e2e_last_error().
+#include <new>
+#include <string>
+
+#include "core/base/error.hpp"
+#include "e2e/e2e_base.h"
+
+namespace e2e::capi {
+
+void set_last_error(const std::string& message);
+void clear_last_error();
+const char* last_error_cstr();
+e2e_status_t to_status(ErrorCode code);
+
+template <typename Body>
+e2e_status_t api_call(const char* function, Body&& body) noexcept {
+  try {
+    clear_last_error();
+    body();
+    return E2E_OK;
+  } catch (const Error& e) {
+    set_last_error(std::string(function) + ": " + e.what());
+    return to_status(e.code());
+  } catch (const std::bad_alloc&) {
+    set_last_error(std::string(function) + ": out of memory");
+    return E2E_ERR_OUT_OF_MEMORY;
+  } catch (const std::exception& e) {
+    set_last_error(std::string(function) + ": internal error: " + e.what());
+    return E2E_ERR_INTERNAL;
+  } catch (...) {
+    set_last_error(std::string(function) + ": internal error (unknown exception)");
+    return E2E_ERR_INTERNAL;
+  }
+}
+
+// Checks an out-pointer or handle argument.
+inline void require_arg(const void* p, const char* name) {
+  if (p == nullptr) fail(ErrorCode::kInvalidArg, std::string(name) + " is NULL");
+}
+
+// Checks a parameter struct: a struct_size larger than this build knows is a newer caller.
+template <typename Params>
+void require_params(const Params* p, const char* name) {
+  require_arg(p, name);
+  if (p->struct_size > sizeof(Params))
+    fail(ErrorCode::kAbiMismatch, std::string(name) + ".struct_size " +
+                                      std::to_string(p->struct_size) +
+                                      " is larger than this library's " +
+                                      std::to_string(sizeof(Params)));
+  if (p->struct_size < sizeof(uint32_t))
+    fail(ErrorCode::kInvalidArg, std::string(name) + ".struct_size is not set (use the " +
+                                     "matching e2e_*_default_params)");
+}
+
+// Copies a string into a caller buffer with the size-query convention: *needed always gets the
+// size including the terminating NUL; a NULL or short buffer is E2E_ERR_BUFFER_TOO_SMALL unless
+// buf is NULL (a pure query, which succeeds).
+void copy_string_out(const std::string& s, char* buf, size_t cap, size_t* needed);
+
+}  // namespace e2e::capi

@@ -1,0 +1,8 @@
+file(GLOB c_examples CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/c/*.c")
+foreach(src ${c_examples})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(example_${name} ${src})
+  set_target_properties(example_${name} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_compile_options(example_${name} PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(example_${name} PRIVATE e2edrive)
+endforeach()
