@@ -1,17 +1,20 @@
-"""python -m e2edrive <command> (./e2e <command>). Each command lives in its own module with
-`register(subparsers)`, which adds its parser and sets `func`. Bad input exits 2 with one line on
-stderr; engine errors exit 1 with the engine's message."""
+"""python -m e2edrive <command> (./e2e <command>). Each command lives in its own module
+`cmd_<name>.py` with `register(subparsers)`, which adds its parser and sets `func`; modules are found
+by name, so adding a command touches no other file. Bad input exits 2 with one line on stderr;
+engine errors exit 1 with the engine's message."""
 import argparse
+import importlib
+import pkgutil
 import sys
 
 from ..errors import E2EError
-from . import cmd_version
-
-COMMANDS = [cmd_version]
+from .usage import UsageError
 
 
-class UsageError(Exception):
-    """A bad argument found after parsing (e.g. an unknown town); printed as one line, exit 2."""
+def _command_modules():
+    from . import __path__ as here
+    names = sorted(m.name for m in pkgutil.iter_modules(here) if m.name.startswith('cmd_'))
+    return [importlib.import_module('%s.%s' % (__package__, n)) for n in names]
 
 
 def build_parser():
@@ -19,7 +22,7 @@ def build_parser():
                                      'evaluate end-to-end driving models.')
     sub = parser.add_subparsers(dest='command', metavar='COMMAND')
     sub.required = True
-    for module in COMMANDS:
+    for module in _command_modules():
         module.register(sub)
     return parser
 
@@ -32,10 +35,7 @@ def main(argv=None):
     except UsageError as e:
         print('e2e %s: %s' % (args.command, e), file=sys.stderr)
         return 2
-    except E2EError as e:
-        print('e2e %s: %s' % (args.command, e), file=sys.stderr)
-        return 1
-    except OSError as e:
+    except (E2EError, OSError) as e:
         print('e2e %s: %s' % (args.command, e), file=sys.stderr)
         return 1
     except KeyboardInterrupt:
