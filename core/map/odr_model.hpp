@@ -87,6 +87,7 @@ struct Link {
   ElementType type = ElementType::kRoad;
   std::string id;
   ContactPoint contact = ContactPoint::kNone;  // kNone for junction links
+  int source_line = 0;
 };
 
 struct RoadType {
@@ -143,6 +144,7 @@ struct Road {
 
 struct LaneLink {
   int from = 0, to = 0;
+  int source_line = 0;
 };
 
 struct Connection {

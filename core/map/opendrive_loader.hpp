@@ -1,0 +1,30 @@
+#pragma once
+// OpenDRIVE (1.4-1.6 subset that drives a town: plan view, lanes, marks, links, junctions,
+// signals, objects, controllers) read into the plain model of odr_model.hpp.
+//
+// Every problem in the input is Error(kFormat) with a message "<source>:<line>: <what>", naming
+// the element and attribute, e.g.
+//   Town01.xodr:1234: <geometry> attribute 'length' is not a number: "abc"
+// The parser never aborts and never loops on hostile input: it is fuzzed (tests/fuzz).
+#include <string>
+#include <string_view>
+
+#include "core/map/odr_model.hpp"
+
+namespace e2e::map {
+
+// Parses a whole .xodr text; `source_name` prefixes every error message (a file name, usually).
+// Also runs check_document(), so what comes back is consistent enough to build a RoadNetwork.
+odr::Document parse_opendrive(std::string_view xml, const std::string& source_name);
+
+// Reads and parses a file; an unreadable file is Error(kIo). Messages name the file's base name.
+odr::Document load_opendrive_file(const std::string& path);
+
+// Checks what XML syntax cannot: references (road links, lane links, junction connections and
+// lane links, signal references, controller controls) name things that exist, and geometry is
+// possible (positive finite lengths, increasing s, lane sections inside the road). Error(kFormat)
+// names the element's line when the document came from a file (source_line > 0). RoadNetwork
+// calls it too, so documents built in code (the town generator) get the same guarantees.
+void check_document(const odr::Document& doc, const std::string& source_name);
+
+}  // namespace e2e::map
