@@ -37,6 +37,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(Bullet REQUIRED)
+# GLVND: libEGL for the context, libOpenGL for the core-profile GL entry points.
+find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 
 # CARLA's maps live beside the repository (../shared/maps); tests skip what needs them when absent.
 set(E2E_SHARED_MAPS_DIR "${CMAKE_SOURCE_DIR}/../shared/maps" CACHE PATH "Folder with CARLA's Town01/Town02 .xodr")
