@@ -13,6 +13,13 @@
 
 namespace e2e::map {
 
+// Bounds on what a document may describe, so that hostile input cannot make the network's
+// sampling take unbounded time or memory. Real towns are far inside them.
+inline constexpr double kMaxRoadLengthM = 1e5;
+inline constexpr double kMaxCoordinateM = 1e7;
+inline constexpr double kMaxCurvature = 10;          // 1/m, for arcs and spirals
+inline constexpr double kMaxTotalLaneLengthM = 5e5;  // sum over lanes of their section's length
+
 // Parses a whole .xodr text; `source_name` prefixes every error message (a file name, usually).
 // Also runs check_document(), so what comes back is consistent enough to build a RoadNetwork.
 odr::Document parse_opendrive(std::string_view xml, const std::string& source_name);
