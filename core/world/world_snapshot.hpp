@@ -13,8 +13,8 @@
 namespace e2e::world {
 
 // A rigid pose: position of the body's reference point and orientation as a unit quaternion
-// (w, x, y, z) in the map frame; yaw is the heading about z, given too because most users only
-// want it.
+// (w, x, y, z) that maps the body frame (x forward, y left, z up) to the map frame; yaw is the
+// heading of x about z, given too because most users only want it.
 struct Pose {
   Vec3 position;
   std::array<double, 4> rotation{1, 0, 0, 0};
