@@ -157,6 +157,7 @@ struct Connection {
 struct JunctionController {
   std::string id, type;
   std::uint32_t sequence = 0;
+  int source_line = 0;
 };
 
 struct Junction {
@@ -168,6 +169,7 @@ struct Junction {
 
 struct Control {
   std::string signal_id, type;
+  int source_line = 0;
 };
 
 struct Controller {

@@ -46,7 +46,7 @@ class Checker {
     for (const odr::Controller& c : doc_.controllers)
       for (const odr::Control& k : c.controls)
         if (!signals_.count(k.signal_id))
-          bad(c.source_line, "<control> of controller " + q(c.id) +
+          bad(k.source_line ? k.source_line : c.source_line, "<control> of controller " + q(c.id) +
                                  ": attribute 'signalId' names no signal: " + q(k.signal_id));
   }
 
@@ -275,7 +275,7 @@ class Checker {
     }
     for (const odr::JunctionController& c : j.controllers)
       if (!controllers_.count(c.id))
-        bad(j.source_line, "<controller> in junction " + q(j.id) +
+        bad(c.source_line ? c.source_line : j.source_line, "<controller> in junction " + q(j.id) +
                                ": attribute 'id' names no controller: " + q(c.id));
   }
 

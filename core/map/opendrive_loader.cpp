@@ -406,7 +406,8 @@ class Loader {
     }
     for (xml_node c : n.children("controller"))
       j.controllers.push_back(
-          {f_.text(c, "id"), f_.text_or(c, "type", ""), f_.count_or(c, "sequence", 0)});
+          {f_.text(c, "id"), f_.text_or(c, "type", ""), f_.count_or(c, "sequence", 0),
+           f_.line_of(c)});
     return j;
   }
 
@@ -417,7 +418,7 @@ class Loader {
     c.name = f_.text_or(n, "name", "");
     c.sequence = f_.count_or(n, "sequence", 0);
     for (xml_node k : n.children("control"))
-      c.controls.push_back({f_.text(k, "signalId"), f_.text_or(k, "type", "")});
+      c.controls.push_back({f_.text(k, "signalId"), f_.text_or(k, "type", ""), f_.line_of(k)});
     return c;
   }
 

@@ -1,0 +1,239 @@
+// Every malformed input the loader refuses: the error code and a message that names the source,
+// the line and the element or attribute. Each case mutates the valid mini town in one place.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/base/error.hpp"
+#include "core/map/opendrive_loader.hpp"
+#include "core/map/road_network.hpp"
+#include "map_test_support.hpp"
+
+namespace e2e::map {
+namespace {
+
+struct Case {
+  const char* name;
+  const char* from;     // first occurrence in the mini town ...
+  const char* to;       // ... replaced by this
+  const char* at;       // the error's line is the line of this text in the mutated file
+  const char* message;  // expected after "bad.xodr:<line>: "
+};
+
+int line_of(const std::string& text, const std::string& needle) {
+  const std::size_t pos = text.find(needle);
+  if (pos == std::string::npos) return -1;
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+}
+
+std::string error_of(const std::string& xml, ErrorCode* code) {
+  try {
+    RoadNetwork net(parse_opendrive(xml, "bad.xodr"), "bad.xodr");
+  } catch (const Error& e) {
+    *code = e.code();
+    return e.what();
+  }
+  return "";
+}
+
+const Case kCases[] = {
+    {"MissingAttribute", R"(hdg="0" length="50"><line/>)", R"(hdg="0"><line/>)",
+     R"(<geometry s="0" x="0" y="0" hdg="0">)", "<geometry> is missing attribute 'length'"},
+    {"NotANumber", R"(hdg="0" length="50"><line/>)", R"(hdg="0" length="abc"><line/>)",
+     R"(length="abc")", "<geometry> attribute 'length' is not a number: \"abc\""},
+    {"NumberWithTrailingText", R"(x="60" y="0")", R"(x="60m" y="0")", R"(x="60m")",
+     "<geometry> attribute 'x' is not a number: \"60m\""},
+    {"NotFinite", R"(hdg="0" length="50"><line/>)", R"(hdg="0" length="nan"><line/>)",
+     R"(length="nan")", "<geometry> attribute 'length' is not finite: \"nan\""},
+    {"ZeroLength", R"(hdg="0" length="50"><line/>)", R"(hdg="0" length="0"><line/>)",
+     R"(length="0")", "<geometry> of road \"a\": attribute 'length' must be positive: 0"},
+    {"NegativeLength", R"(hdg="0" length="50"><line/>)", R"(hdg="0" length="-5"><line/>)",
+     R"(length="-5")", "<geometry> of road \"a\": attribute 'length' must be positive: -5"},
+    {"GeometrySDoesNotIncrease",
+     R"(<geometry s="0" x="0" y="0" hdg="0" length="50"><line/></geometry>)",
+     R"(<geometry s="0" x="0" y="0" hdg="0" length="25"><line/></geometry>
+      <geometry s="0" x="25" y="0" hdg="0" length="25"><line/></geometry>)",
+     R"(x="25")", "<geometry> of road \"a\": attribute 's' does not increase: 0 after 0"},
+    {"GeometryWithoutShape", R"(length="50"><line/></geometry>)", R"(length="50"></geometry>)",
+     R"(length="50"></geometry>)",
+     "<geometry> has no shape (line, arc, spiral, poly3 or paramPoly3)"},
+    {"UnknownShape", R"(length="50"><line/></geometry>)", R"(length="50"><circle/></geometry>)",
+     "<circle/>", "<circle> is not a geometry shape (line, arc, spiral, poly3 or paramPoly3)"},
+    {"CurvatureOutOfRange", R"(length="50"><line/></geometry>)",
+     R"(length="50"><arc curvature="100"/></geometry>)", "<arc curvature",
+     "<geometry> of road \"a\": curvature 100 is beyond 10 1/m"},
+    {"RoadTooLong", R"(<road name="a" length="50")", R"(<road name="a" length="1e9")",
+     R"(<road name="a")", "<road> \"a\": attribute 'length' = 1000000000 is beyond 100000 m"},
+    {"SectionBeyondRoadLength", R"(<laneSection s="25">)", R"(<laneSection s="60">)",
+     R"(<laneSection s="60">)",
+     "<laneSection> of road \"b\": attribute 's' = 60 lies beyond the road's length 50"},
+    {"SectionSDoesNotIncrease", R"(<laneSection s="25">)", R"(<laneSection s="0">)",
+     R"(<laneSection s="0">
+        <left>
+          <lane id="1" type="driving" level="false">
+            <link><successor id="-1"/>)",
+     "<laneSection> of road \"b\": attribute 's' does not increase: 0 after 0"},
+    {"LinkToMissingRoad", R"(elementId="e" contactPoint="end")",
+     R"(elementId="zz" contactPoint="end")", R"(elementId="zz")",
+     "<successor> of road \"b\" attribute 'elementId' names no road: \"zz\""},
+    {"LinkToMissingJunction", R"(<successor elementType="junction" elementId="j"/>)",
+     R"(<successor elementType="junction" elementId="jj"/>)", R"(elementId="jj")",
+     "<successor> of road \"a\" attribute 'elementId' names no junction: \"jj\""},
+    {"BadElementType", R"(<successor elementType="junction" elementId="j"/>)",
+     R"(<successor elementType="bridge" elementId="j"/>)", "bridge",
+     "<successor> attribute 'elementType' is neither road nor junction: \"bridge\""},
+    {"BadContactPoint", R"(elementId="e" contactPoint="end")",
+     R"(elementId="e" contactPoint="middle")", "middle",
+     "<successor> attribute 'contactPoint' is neither start nor end: \"middle\""},
+    {"LaneLinkToMissingLaneOfLinkedRoad", R"(<laneSection s="25">
+        <left>
+          <lane id="1" type="driving" level="false">
+            <link><successor id="-1"/>)",
+     R"(<laneSection s="25">
+        <left>
+          <lane id="1" type="driving" level="false">
+            <link><successor id="-7"/>)",
+     R"(<lane id="1" type="driving" level="false">
+            <link><successor id="-7"/>)",
+     "<lane> 1 of road \"b\": its <successor> names lane -7, which road \"e\" does not have "
+     "there"},
+    {"LaneLinkToMissingLaneOfNextSection", R"(<link><successor id="1"/></link>)",
+     R"(<link><successor id="5"/></link>)", R"(<lane id="1" type="driving" level="false">
+            <link><successor id="5"/>)",
+     "<lane> 1 of road \"b\": its <successor> in the next section names lane 5, which road "
+     "\"b\" does not have there"},
+    {"RoadInMissingJunction", R"(id="c" junction="j")", R"(id="c" junction="q")",
+     R"(id="c" junction="q")", "<road> \"c\": attribute 'junction' names no junction: \"q\""},
+    {"ConnectionToMissingConnectingRoad", R"(incomingRoad="a" connectingRoad="c")",
+     R"(incomingRoad="a" connectingRoad="cc")", R"(connectingRoad="cc")",
+     "<connection> \"0\" of junction \"j\": attribute 'connectingRoad' names no road: \"cc\""},
+    {"ConnectionFromMissingIncomingRoad", R"(incomingRoad="a" connectingRoad="c")",
+     R"(incomingRoad="aa" connectingRoad="c")", R"(incomingRoad="aa")",
+     "<connection> \"0\" of junction \"j\": attribute 'incomingRoad' names no road: \"aa\""},
+    {"LaneLinkFromMissingLane", R"(<laneLink from="-1" to="-1"/>)",
+     R"(<laneLink from="-3" to="-1"/>)", R"(from="-3")",
+     "<laneLink> of <connection> \"0\" of junction \"j\": attribute 'from' names lane -3, which "
+     "road \"a\" does not have at the junction"},
+    {"LaneLinkToMissingLane", R"(<laneLink from="-1" to="-1"/>)",
+     R"(<laneLink from="-1" to="-4"/>)", R"(to="-4")",
+     "<laneLink> of <connection> \"0\" of junction \"j\": attribute 'to' names lane -4, which road "
+     "\"c\" does not have at its contact point"},
+    {"LaneLinkNotAnInteger", R"(<laneLink from="-1" to="-1"/>)",
+     R"(<laneLink from="left" to="-1"/>)", R"(from="left")",
+     "<laneLink> attribute 'from' is not an integer: \"left\""},
+    {"SignalReferenceToMissingSignal", R"(<road name="c" length="10" id="c" junction="j">)",
+     R"(<road name="c" length="10" id="c" junction="j">
+    <signals><signalReference id="nope" s="0" t="0" orientation="+"/></signals>)",
+     "<signalReference",
+     "<signalReference> in road \"c\": attribute 'id' names no signal: \"nope\""},
+    {"ControlOfMissingSignal", R"(<control signalId="L1")", R"(<control signalId="L9")",
+     R"(<control signalId="L9")",
+     "<control> of controller \"ctl\": attribute 'signalId' names no signal: \"L9\""},
+    {"JunctionControllerMissing", R"(<controller id="ctl" type="0")",
+     R"(<controller id="nix" type="0")", R"(<controller id="nix")",
+     "<controller> in junction \"j\": attribute 'id' names no controller: \"nix\""},
+    {"BadOrientation", R"(orientation="+" dynamic="no")", R"(orientation="up" dynamic="no")",
+     R"(orientation="up")", "<signal> attribute 'orientation' is not +, - or none: \"up\""},
+    {"BadLaneNumbering", R"(<lane id="-2" type="sidewalk")", R"(<lane id="-3" type="sidewalk")",
+     R"(<lane id="-3")",
+     "<lane> attribute 'id' = -3 in road \"a\": lanes on the right must be numbered -1, -2, ... "
+     "(expected -2)"},
+    {"LaneWithoutWidth", R"(<lane id="-2" type="sidewalk" level="false">
+            <width sOffset="0" a="2" b="0" c="0" d="0"/>)",
+     R"(<lane id="-2" type="sidewalk" level="false">)", R"(<lane id="-2")",
+     "<lane> -2 of road \"a\" has no <width>"},
+    {"BadSpeedUnit", R"(unit="mph")", R"(unit="furlong/fortnight")", "furlong",
+     "<speed> attribute 'unit' is not a speed unit (m/s, km/h, mph): \"furlong/fortnight\""},
+    {"DuplicateRoadId", R"(<road name="e" length="50" id="e")",
+     R"(<road name="e" length="50" id="a")", R"(<road name="e")",
+     "<road> attribute 'id' repeats an earlier road's: \"a\""},
+};
+
+class OpenDriveErrors : public ::testing::TestWithParam<Case> {};
+
+TEST_P(OpenDriveErrors, NamesLineAndElement) {
+  const Case& c = GetParam();
+  std::string xml = test::mini_town_xml();
+  const std::size_t pos = xml.find(c.from);
+  ASSERT_NE(pos, std::string::npos) << c.from;
+  xml.replace(pos, std::string(c.from).size(), c.to);
+  const int line = line_of(xml, c.at);
+  ASSERT_GT(line, 0) << c.at;
+  ErrorCode code = ErrorCode::kInternal;
+  const std::string message = error_of(xml, &code);
+  EXPECT_EQ(code, ErrorCode::kFormat) << message;
+  EXPECT_EQ(message, "bad.xodr:" + std::to_string(line) + ": " + c.message);
+}
+
+INSTANTIATE_TEST_SUITE_P(Map, OpenDriveErrors, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& p) {
+                           return std::string(p.param.name);
+                         });
+
+TEST(OpenDriveErrorsMisc, NotXml) {
+  ErrorCode code = ErrorCode::kInternal;
+  const std::string message = error_of("<OpenDRIVE>\n  <road id=\"1\"", &code);
+  EXPECT_EQ(code, ErrorCode::kFormat);
+  EXPECT_EQ(message.rfind("bad.xodr:2: not valid XML: ", 0), 0u) << message;
+}
+
+TEST(OpenDriveErrorsMisc, WrongRoot) {
+  ErrorCode code = ErrorCode::kInternal;
+  const std::string message = error_of("<?xml version=\"1.0\"?>\n<OpenSCENARIO/>\n", &code);
+  EXPECT_EQ(code, ErrorCode::kFormat);
+  EXPECT_EQ(message,
+            "bad.xodr:2: <OpenSCENARIO> is the root element; an OpenDRIVE file has <OpenDRIVE>");
+}
+
+TEST(OpenDriveErrorsMisc, EmptyInput) {
+  ErrorCode code = ErrorCode::kInternal;
+  const std::string message = error_of("", &code);
+  EXPECT_EQ(code, ErrorCode::kFormat);
+  EXPECT_EQ(message.rfind("bad.xodr:1: not valid XML: ", 0), 0u) << message;
+}
+
+TEST(OpenDriveErrorsMisc, MissingFileIsIo) {
+  try {
+    load_opendrive_file("/nonexistent/dir/Town99.xodr");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kIo);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/Town99.xodr"), std::string::npos);
+  }
+}
+
+TEST(OpenDriveErrorsMisc, DocumentBuiltInCodeIsCheckedToo) {
+  // Without source lines, the message still names the source and the element.
+  odr::Document doc = parse_opendrive(test::mini_town_xml(), "mini_town.xodr");
+  for (odr::Road& r : doc.roads) r.source_line = 0;
+  doc.roads[0].length = -1;
+  try {
+    RoadNetwork net(doc, "generated");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kFormat);
+    EXPECT_EQ(std::string(e.what()),
+              "generated: <road> \"a\": attribute 'length' must be positive: -1");
+  }
+}
+
+TEST(OpenDriveErrorsMisc, TooManyLaneMetres) {
+  // Each road is within its own limit, but together they describe too much to sample.
+  std::string xml = "<OpenDRIVE>\n";
+  for (int i = 0; i < 60; ++i)
+    xml += "<road id=\"r" + std::to_string(i) +
+           "\" length=\"90000\"><planView><geometry s=\"0\" x=\"0\" y=\"0\" hdg=\"0\" "
+           "length=\"90000\"><line/></geometry></planView><lanes><laneSection s=\"0\"><center>"
+           "<lane id=\"0\" type=\"none\"/></center><right><lane id=\"-1\" type=\"driving\">"
+           "<width sOffset=\"0\" a=\"3\" b=\"0\" c=\"0\" d=\"0\"/></lane></right></laneSection>"
+           "</lanes></road>\n";
+  xml += "</OpenDRIVE>\n";
+  ErrorCode code = ErrorCode::kInternal;
+  const std::string message = error_of(xml, &code);
+  EXPECT_EQ(code, ErrorCode::kFormat);
+  EXPECT_EQ(message, "bad.xodr: the network is too large: 5400000 m of lanes (at most 500000)");
+}
+
+}  // namespace
+}  // namespace e2e::map
