@@ -14,8 +14,8 @@ struct TownSpec {
   int columns = 5;                       // north-south grid streets
   int rows = 4;                          // east-west grid streets
   double width_m = 400, height_m = 300;  // between the outermost street centre lines
-  double spacing_jitter = 0.25;          // each block's side varies by up to this share of the mean
-  int removed_streets = 3;  // grid edges removed: T junctions, larger and L-shaped blocks
+  double spacing_jitter = 0.35;          // each block's side varies by up to this share of the mean
+  int removed_streets = 4;  // grid edges removed: T junctions, larger and L-shaped blocks
   int min_junctions = 12;
   double lane_width_m = 3.75;
   double shoulder_width_m = 0.3;  // gutter between the lane's edge line and the curb

@@ -62,9 +62,11 @@ void assign_speed_zones(odr::Document& document, std::size_t street_count, const
       zone[street] = 60;
     } else if (rank + 1 == by_length.size()) {
       zone[street] = 30;
-    } else if (document.roads[street].length >= kMinFastStreet && draw < 0.3) {
+    } else if (draw < 0.45) {
+      zone[street] = 30;
+    } else if (document.roads[street].length >= kMinFastStreet && draw >= 0.8) {
       zone[street] = 90;
-    } else if (draw < 0.65) {
+    } else {
       zone[street] = 60;
     }
   }
