@@ -1,0 +1,154 @@
+"""The Map / Route / RouteFollower wrappers and the `map` CLI over the real library."""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import SHARED_MAPS
+from e2edrive import E2EError
+from e2edrive.map import Map
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), '..'))
+TOWN01 = os.path.join(SHARED_MAPS, 'Town01.xodr')
+needs_carla = pytest.mark.skipif(not os.path.exists(TOWN01), reason='CARLA maps not beside repo')
+
+
+def cli(*args):
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, 'python'))
+    return subprocess.run([sys.executable, '-m', 'e2edrive'] + list(args), env=env,
+                          capture_output=True, text=True)
+
+
+@pytest.fixture(scope='module')
+def town2():
+    with Map('town2') as m:
+        yield m
+
+
+def test_info_keys_and_sizes(town2):
+    info = town2.info()
+    assert set(info) == {'roads', 'junctions', 'driving_lanes', 'lane_length_m', 'traffic_lights',
+                         'speed_signs', 'bounds'}
+    assert info['junctions'] >= 8
+    w = info['bounds'][2] - info['bounds'][0]
+    h = info['bounds'][3] - info['bounds'][1]
+    assert 150 < w < 260 and 150 < h < 260
+
+
+@needs_carla
+def test_carla_town01_counts():
+    with Map(TOWN01) as m:
+        info = m.info()
+    assert (info['junctions'], info['traffic_lights'], info['speed_signs']) == (12, 36, 22)
+
+
+def test_locate_on_route_start(town2):
+    with town2.default_route() as r:
+        x, y, yaw = r.start_pose()
+    loc = town2.locate(x, y, yaw)
+    assert loc is not None
+    assert abs(loc['offset_m']) < 0.05
+    assert abs(loc['heading_error']) < 0.05
+    assert loc['speed_limit_kmh'] > 0
+    many = town2.locate_many([(x, y, yaw), (x, y), (1e6, 1e6)])
+    assert many[0]['lane'] == loc['lane'] and many[0]['road'] == loc['road']
+    assert many[2] is None
+
+
+def test_default_route_has_all_manoeuvres(town2):
+    r = town2.default_route()
+    assert r.length_m >= 1000
+    cmds = r.commands
+    assert len(cmds) >= 6 and {'left', 'right', 'straight'} <= set(cmds)
+    for m in r.maneuvers():
+        if m['command'] == 'left':
+            assert m['turn_deg'] > 0
+        if m['command'] == 'right':
+            assert m['turn_deg'] < 0
+
+
+def test_follower_progresses_along_route(town2):
+    r = town2.default_route()
+    pts = r.polyline(2.0)
+    f = r.follower()
+    last = -1.0
+    commands = set()
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+        st = f.update(x0, y0, math.atan2(y1 - y0, x1 - x0))
+        assert not st['off_route']
+        assert st['progress_m'] >= last - 1e-6
+        last = st['progress_m']
+        commands.add(st['command'])
+    assert last > 0.95 * r.length_m
+    assert {'follow_lane', 'left', 'right', 'straight'} <= commands
+
+
+def test_export_round_trip(tmp_path, town2):
+    path = tmp_path / 'town2.xodr'
+    town2.export_xodr(path)
+    with Map(str(path)) as back:
+        a, b = town2.info(), back.info()
+    assert a['roads'] == b['roads'] and a['traffic_lights'] == b['traffic_lights']
+    assert abs(a['lane_length_m'] - b['lane_length_m']) < 1e-3
+
+
+def test_bad_inputs_raise_clear_errors(tmp_path):
+    with pytest.raises(E2EError) as e:
+        Map('town9')
+    assert e.value.status_name == 'E2E_ERR_INVALID_ARG' and 'town9' in str(e.value)
+    with pytest.raises(E2EError) as e:
+        Map(str(tmp_path / 'nope.xodr'))
+    assert e.value.status_name == 'E2E_ERR_IO' and 'nope.xodr' in str(e.value)
+    with pytest.raises(E2EError) as e:
+        Map.from_xodr_string('<OpenDRIVE><road id="1" length="abc"', 'bad.xodr')
+    assert e.value.status_name == 'E2E_ERR_FORMAT' and 'bad.xodr' in str(e.value)
+
+
+def test_closed_map_is_an_error_not_a_crash():
+    m = Map('town2')
+    m.close()
+    m.close()
+    with pytest.raises(E2EError):
+        m.info()
+
+
+def test_cli_contract_keys():
+    r = cli('map', 'info', 'town1', '--json')
+    assert r.returncode == 0, r.stderr
+    assert set(json.loads(r.stdout)) >= {'roads', 'junctions', 'driving_lanes', 'lane_length_m',
+                                          'traffic_lights', 'speed_signs', 'bounds'}
+    r = cli('map', 'route', 'town2', '--default', '--json')
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert d['length_m'] >= 1000 and len(d['commands']) >= 6
+
+
+def test_cli_locate_points_file(tmp_path, town2):
+    x, y, yaw = town2.default_route().start_pose()
+    f = tmp_path / 'pts.csv'
+    f.write_text('x,y,yaw\n%f,%f,%f\n%f,%f\n' % (x, y, yaw, x, y))
+    r = cli('map', 'locate', 'town2', '--points', str(f), '--json')
+    assert r.returncode == 0, r.stderr
+    locs = json.loads(r.stdout)
+    assert len(locs) == 2 and locs[0]['lane'] == locs[1]['lane']
+
+
+def test_cli_bad_input_is_one_line_and_nonzero(tmp_path):
+    r = cli('map', 'info', 'nowhere-town')
+    assert r.returncode != 0 and len(r.stderr.strip().splitlines()) == 1
+    r = cli('map', 'locate', 'town2', '--at', '1,abc')
+    assert r.returncode == 2 and '--at' in r.stderr
+    bad = tmp_path / 'bad.xodr'
+    bad.write_text('<OpenDRIVE><header/><road id="7" length="-3"></road></OpenDRIVE>')
+    r = cli('map', 'info', str(bad))
+    assert r.returncode == 1 and 'bad.xodr' in r.stderr and 'E2E_ERR_FORMAT' in r.stderr
+
+
+def test_cli_draw_writes_png(tmp_path):
+    out = tmp_path / 'town2.png'
+    r = cli('map', 'draw', 'town2', '--out', str(out), '--route', 'default')
+    assert r.returncode == 0, r.stderr
+    assert out.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
