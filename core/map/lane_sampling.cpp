@@ -19,7 +19,9 @@ std::vector<double> sample_stations(const ReferenceLine& ref, const odr::Road& r
   breaks.erase(
       std::unique(breaks.begin(), breaks.end(), [](double a, double b) { return b - a < 1e-9; }),
       breaks.end());
-  if (breaks.back() < s1) breaks.back() = s1;
+  // Keep both ends, even of a section too short for the tolerance above.
+  if (breaks.size() < 2) breaks = {s0, s1};
+  breaks.back() = s1;
 
   std::vector<double> out;
   out.push_back(breaks.front());

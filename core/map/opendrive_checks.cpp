@@ -31,8 +31,14 @@ class Checker {
 
   void run() {
     index_ids();
-    double lane_metres = 0;
-    for (const odr::Road& road : doc_.roads) lane_metres += check_road(road);
+    double lane_metres = 0, road_metres = 0;
+    for (const odr::Road& road : doc_.roads) {
+      lane_metres += check_road(road);
+      road_metres += road.length;
+    }
+    if (road_metres > kMaxTotalRoadLengthM)
+      bad(0, "the network is too large: " + num(road_metres) + " m of roads (at most " +
+                 num(kMaxTotalRoadLengthM) + ")");
     if (lane_metres > kMaxTotalLaneLengthM)
       bad(0, "the network is too large: " + num(lane_metres) + " m of lanes (at most " +
                  num(kMaxTotalLaneLengthM) + ")");
@@ -46,8 +52,9 @@ class Checker {
     for (const odr::Controller& c : doc_.controllers)
       for (const odr::Control& k : c.controls)
         if (!signals_.count(k.signal_id))
-          bad(k.source_line ? k.source_line : c.source_line, "<control> of controller " + q(c.id) +
-                                 ": attribute 'signalId' names no signal: " + q(k.signal_id));
+          bad(k.source_line ? k.source_line : c.source_line,
+              "<control> of controller " + q(c.id) +
+                  ": attribute 'signalId' names no signal: " + q(k.signal_id));
   }
 
  private:
@@ -87,6 +94,10 @@ class Checker {
     if (g.s >= road.length)
       bad(line, where + ": attribute 's' = " + num(g.s) + " lies beyond the road's length " +
                     num(road.length));
+    // Files round lengths, so a record may overshoot the road's end a little, but not by much.
+    if (g.s + g.length > road.length * 1.01 + 1)
+      bad(line, where + ": attribute 'length' = " + num(g.length) +
+                    " runs past the road's end at " + num(road.length));
     if (std::abs(g.x) > kMaxCoordinateM || std::abs(g.y) > kMaxCoordinateM)
       bad(line, where + ": position out of range (|x|, |y| at most " + num(kMaxCoordinateM) + ")");
     const double k =
@@ -275,8 +286,9 @@ class Checker {
     }
     for (const odr::JunctionController& c : j.controllers)
       if (!controllers_.count(c.id))
-        bad(c.source_line ? c.source_line : j.source_line, "<controller> in junction " + q(j.id) +
-                               ": attribute 'id' names no controller: " + q(c.id));
+        bad(c.source_line ? c.source_line : j.source_line,
+            "<controller> in junction " + q(j.id) +
+                ": attribute 'id' names no controller: " + q(c.id));
   }
 
   const odr::Document& doc_;

@@ -405,9 +405,8 @@ class Loader {
       j.connections.push_back(conn);
     }
     for (xml_node c : n.children("controller"))
-      j.controllers.push_back(
-          {f_.text(c, "id"), f_.text_or(c, "type", ""), f_.count_or(c, "sequence", 0),
-           f_.line_of(c)});
+      j.controllers.push_back({f_.text(c, "id"), f_.text_or(c, "type", ""),
+                               f_.count_or(c, "sequence", 0), f_.line_of(c)});
     return j;
   }
 

@@ -19,6 +19,7 @@ inline constexpr double kMaxRoadLengthM = 1e5;
 inline constexpr double kMaxCoordinateM = 1e7;
 inline constexpr double kMaxCurvature = 10;          // 1/m, for arcs and spirals
 inline constexpr double kMaxTotalLaneLengthM = 5e5;  // sum over lanes of their section's length
+inline constexpr double kMaxTotalRoadLengthM = 2e5;  // sum of the roads' lengths
 
 // Parses a whole .xodr text; `source_name` prefixes every error message (a file name, usually).
 // Also runs check_document(), so what comes back is consistent enough to build a RoadNetwork.
@@ -29,7 +30,8 @@ odr::Document load_opendrive_file(const std::string& path);
 
 // Checks what XML syntax cannot: references (road links, lane links, junction connections and
 // lane links, signal references, controller controls) name things that exist, and geometry is
-// possible (positive finite lengths, increasing s, lane sections inside the road). Error(kFormat)
+// possible (positive finite lengths, increasing s, plan view records and lane sections inside the
+// road, the size limits above). Error(kFormat)
 // names the element's line when the document came from a file (source_line > 0). RoadNetwork
 // calls it too, so documents built in code (the town generator) get the same guarantees.
 void check_document(const odr::Document& doc, const std::string& source_name);

@@ -7,7 +7,7 @@ namespace e2e::map {
 namespace {
 
 // 8-point Gauss-Legendre nodes and weights on [-1, 1]: exact for polynomials up to degree 15,
-// which leaves the clothoid's cos/sin over a knot interval (heading change <= 0.2 rad) accurate
+// which leaves the clothoid's cos/sin over a knot interval (heading change <= 0.5 rad) accurate
 // to far below a micrometre.
 constexpr double kGlX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
                             -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
@@ -55,7 +55,7 @@ RefPoint PlanViewCurve::at(double ds) const {
 
 void PlanViewCurve::build_spiral() {
   const double kmax = std::max({std::abs(g_.curv_start), std::abs(g_.curv_end), 1e-9});
-  const double h = std::max(std::min(1.0, 0.2 / kmax), g_.length / kMaxKnots);
+  const double h = std::max(std::min(1.0, 0.5 / kmax), g_.length / kMaxKnots);
   const double c = (g_.curv_end - g_.curv_start) / g_.length;
   auto heading = [&](double ds) { return g_.hdg + ds * (g_.curv_start + 0.5 * c * ds); };
   knots_.push_back({0, g_.x, g_.y});

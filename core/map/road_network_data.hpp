@@ -17,7 +17,7 @@ struct SectionLanes {
   LaneId base = 0;
   int right = 0, left = 0;
   LaneId find(int odr_id) const {
-    if (odr_id < 0 && -odr_id <= right) return base + right + odr_id;
+    if (odr_id < 0 && odr_id >= -right) return base + right + odr_id;
     if (odr_id > 0 && odr_id <= left) return base + right + odr_id - 1;
     return kNoLane;
   }

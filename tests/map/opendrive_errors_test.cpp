@@ -60,6 +60,9 @@ const Case kCases[] = {
      "<geometry> has no shape (line, arc, spiral, poly3 or paramPoly3)"},
     {"UnknownShape", R"(length="50"><line/></geometry>)", R"(length="50"><circle/></geometry>)",
      "<circle/>", "<circle> is not a geometry shape (line, arc, spiral, poly3 or paramPoly3)"},
+    {"GeometryRunsPastRoadEnd", R"(hdg="0" length="50"><line/>)", R"(hdg="0" length="80"><line/>)",
+     R"(length="80")",
+     "<geometry> of road \"a\": attribute 'length' = 80 runs past the road's end at 50"},
     {"CurvatureOutOfRange", R"(length="50"><line/></geometry>)",
      R"(length="50"><arc curvature="100"/></geometry>)", "<arc curvature",
      "<geometry> of road \"a\": curvature 100 is beyond 10 1/m"},
@@ -218,21 +221,35 @@ TEST(OpenDriveErrorsMisc, DocumentBuiltInCodeIsCheckedToo) {
   }
 }
 
-TEST(OpenDriveErrorsMisc, TooManyLaneMetres) {
-  // Each road is within its own limit, but together they describe too much to sample.
+// Straight roads of 90 km each with `lanes` driving lanes on the right.
+std::string long_roads(int roads, int lanes) {
   std::string xml = "<OpenDRIVE>\n";
-  for (int i = 0; i < 60; ++i)
+  for (int i = 0; i < roads; ++i) {
     xml += "<road id=\"r" + std::to_string(i) +
            "\" length=\"90000\"><planView><geometry s=\"0\" x=\"0\" y=\"0\" hdg=\"0\" "
            "length=\"90000\"><line/></geometry></planView><lanes><laneSection s=\"0\"><center>"
-           "<lane id=\"0\" type=\"none\"/></center><right><lane id=\"-1\" type=\"driving\">"
-           "<width sOffset=\"0\" a=\"3\" b=\"0\" c=\"0\" d=\"0\"/></lane></right></laneSection>"
-           "</lanes></road>\n";
-  xml += "</OpenDRIVE>\n";
+           "<lane id=\"0\" type=\"none\"/></center><right>";
+    for (int k = 1; k <= lanes; ++k)
+      xml += "<lane id=\"-" + std::to_string(k) +
+             "\" type=\"driving\"><width sOffset=\"0\" a=\"3\" b=\"0\" c=\"0\" d=\"0\"/></lane>";
+    xml += "</right></laneSection></lanes></road>\n";
+  }
+  return xml + "</OpenDRIVE>\n";
+}
+
+TEST(OpenDriveErrorsMisc, TooManyLaneMetres) {
+  // Each road is within its own limit, but together they describe too much to sample.
   ErrorCode code = ErrorCode::kInternal;
-  const std::string message = error_of(xml, &code);
+  const std::string message = error_of(long_roads(2, 3), &code);
   EXPECT_EQ(code, ErrorCode::kFormat);
-  EXPECT_EQ(message, "bad.xodr: the network is too large: 5400000 m of lanes (at most 500000)");
+  EXPECT_EQ(message, "bad.xodr: the network is too large: 540000 m of lanes (at most 500000)");
+}
+
+TEST(OpenDriveErrorsMisc, TooManyRoadMetres) {
+  ErrorCode code = ErrorCode::kInternal;
+  const std::string message = error_of(long_roads(3, 0), &code);
+  EXPECT_EQ(code, ErrorCode::kFormat);
+  EXPECT_EQ(message, "bad.xodr: the network is too large: 270000 m of roads (at most 200000)");
 }
 
 }  // namespace
