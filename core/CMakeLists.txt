@@ -21,6 +21,10 @@ endfunction()
 e2e_layer(base)
 e2e_layer(map DEPS e2e_base pugixml::pugixml Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs)
 e2e_layer(nn DEPS e2e_base Eigen3::Eigen OpenMP::OpenMP_CXX)
+# The nn kernels pick an instruction set at run time; only these files are built for one.
+set_source_files_properties(nn/kernels/gemm_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+set_source_files_properties(nn/kernels/gemm_avx512.cpp PROPERTIES
+  COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512bw;-mavx512dq;-mfma")
 e2e_layer(world INCLUDES ${BULLET_INCLUDE_DIRS} DEPS e2e_map ${BULLET_LIBRARIES})
 e2e_layer(render DEPS e2e_world OpenGL::EGL OpenGL::OpenGL)
 e2e_layer(agents DEPS e2e_world e2e_nn)

@@ -1,0 +1,39 @@
+#pragma once
+// The one matrix product behind conv, dense and LSTM: C (+)= A * B with optional bias and ReLU.
+// float runs the best kernel for this CPU (AVX-512, AVX2 or portable, see cpu_isa.hpp); double
+// runs the portable kernel and exists for the gradient checks in double precision.
+#include <cstddef>
+
+namespace e2e::nn {
+
+// Every B row must be readable up to round_up(n, kGemmPad) elements: the kernels load whole
+// vectors and discard the lanes past n, because a masked load inside the inner loop stops GCC
+// from keeping the accumulators in registers.
+inline constexpr int kGemmPad = 16;
+
+inline constexpr int round_up_to_pad(int n) {
+  return (n + kGemmPad - 1) / kGemmPad * kGemmPad;
+}
+
+template <typename T>
+struct GemmArgs {
+  int m = 0, n = 0, k = 0;
+  // A(i, p) = a[i * lda + p], or a[i + p * lda] when a_col_major.
+  const T* a = nullptr;
+  std::ptrdiff_t lda = 0;
+  bool a_col_major = false;
+  // B(p, j) = b[p * ldb + j], rows padded as above.
+  const T* b = nullptr;
+  std::ptrdiff_t ldb = 0;
+  // C(i, j) = c[i * ldc + j]; only the m x n block is written.
+  T* c = nullptr;
+  std::ptrdiff_t ldc = 0;
+  bool accumulate = false;  // C += A B instead of C = A B
+  const T* bias = nullptr;  // n values added to every row (not with accumulate)
+  bool relu = false;        // C = max(C, 0) at the end (not with accumulate)
+};
+
+void gemm(const GemmArgs<float>& args);
+void gemm(const GemmArgs<double>& args);
+
+}  // namespace e2e::nn
