@@ -49,7 +49,10 @@ odr::Document town_document(const std::string& name) {
 }
 
 RoadNetwork open_town(const std::string& name) {
-  return RoadNetwork(town_document(name), name);
+  // A file is named by its base name, as the loader's messages name it.
+  const bool file = !builtin_town(name) && name.rfind("gen:", 0) != 0;
+  return RoadNetwork(town_document(name),
+                     file ? std::filesystem::path(name).filename().string() : name);
 }
 
 }  // namespace e2e::map

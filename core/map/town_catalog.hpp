@@ -13,7 +13,8 @@ namespace e2e::map {
 // it); kIo for a missing or unreadable file (naming it); kFormat for a malformed file.
 odr::Document town_document(const std::string& name);
 
-// The road network of a town, with the same errors.
+// The road network of a town, with the same errors. Its source name is the town name, or the
+// file's base name for a file.
 RoadNetwork open_town(const std::string& name);
 
 }  // namespace e2e::map

@@ -10,7 +10,17 @@ namespace e2e::map {
 namespace {
 
 constexpr double kSignFromJunction = 5.0;
-constexpr double kMinFastStreet = 150.0;  // a 90 zone drawn from the seed needs this much road
+// A 90 zone drawn from the seed needs a straight stretch this long.
+constexpr double kMinFastStretch = 120.0;
+
+// Fast zones belong on long straights, not on streets that bend round corners.
+double longest_straight(const odr::Road& road) {
+  double longest = 0;
+  for (const odr::Geometry& g : road.plan_view) {
+    if (g.kind == odr::GeometryKind::kLine) longest = std::max(longest, g.length);
+  }
+  return longest;
+}
 
 odr::RoadType town_type(int zone_kmh) {
   odr::RoadType type;
@@ -47,24 +57,24 @@ odr::Signal speed_sign(const std::string& id, int zone_kmh, double s, int side,
 
 void assign_speed_zones(odr::Document& document, std::size_t street_count, const TownSpec& spec,
                         SeededRandom& random, IdSource& ids) {
-  std::vector<std::size_t> by_length(street_count);
-  std::iota(by_length.begin(), by_length.end(), std::size_t{0});
-  std::stable_sort(by_length.begin(), by_length.end(), [&](std::size_t a, std::size_t b) {
-    return document.roads[a].length > document.roads[b].length;
+  std::vector<std::size_t> by_straight(street_count);
+  std::iota(by_straight.begin(), by_straight.end(), std::size_t{0});
+  std::stable_sort(by_straight.begin(), by_straight.end(), [&](std::size_t a, std::size_t b) {
+    return longest_straight(document.roads[a]) > longest_straight(document.roads[b]);
   });
   std::vector<int> zone(street_count, 30);
-  for (std::size_t rank = 0; rank < by_length.size(); ++rank) {
-    const std::size_t street = by_length[rank];
+  for (std::size_t rank = 0; rank < by_straight.size(); ++rank) {
+    const std::size_t street = by_straight[rank];
     const double draw = random.unit();
     if (rank == 0) {
       zone[street] = 90;
     } else if (rank == 1) {
       zone[street] = 60;
-    } else if (rank + 1 == by_length.size()) {
+    } else if (rank + 1 == by_straight.size()) {
       zone[street] = 30;
     } else if (draw < 0.45) {
       zone[street] = 30;
-    } else if (document.roads[street].length >= kMinFastStreet && draw >= 0.8) {
+    } else if (longest_straight(document.roads[street]) >= kMinFastStretch && draw >= 0.8) {
       zone[street] = 90;
     } else {
       zone[street] = 60;

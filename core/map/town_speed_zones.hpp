@@ -11,9 +11,10 @@ namespace e2e::map {
 
 inline constexpr int kSpeedZonesKmh[] = {30, 60, 90};
 
-// Gives each street (the first `street_count` roads of `document`) a zone of 30, 60 or 90 km/h:
-// the longest street is a 90 zone, the next longest a 60 zone, the shortest a 30 zone, and the
-// others are drawn from the seed, 90 only on long streets. A street's zone is its road type speed
+// Gives each street (the first `street_count` roads of `document`) a zone of 30, 60 or 90 km/h.
+// Ranked by their longest straight stretch, the first street is a 90 zone, the second a 60 zone,
+// the last a 30 zone, and the others are drawn from the seed (30 most often, 90 only on long
+// straights). A street's zone is its road type speed
 // and is posted by a speed sign (signal type 274, value in km/h) on the right sidewalk a few
 // metres after each junction, for each direction. Junction roads take the zone of the street
 // they leave, so the speed a sign posts holds until the next sign.

@@ -34,7 +34,9 @@ TEST(TownCatalog, OpensBuiltInAndGeneratedTowns) {
 
 TEST(TownCatalog, OpensOpenDriveFiles) {
   E2E_REQUIRE_TOWN("Town02");
-  EXPECT_EQ(open_town(test::town_path("Town02")).stats().junctions, 8);
+  const RoadNetwork net = open_town(test::town_path("Town02"));
+  EXPECT_EQ(net.stats().junctions, 8);
+  EXPECT_EQ(net.source_name(), "Town02.xodr");
 }
 
 TEST(TownCatalog, MalformedSeedIsInvalidArgumentNamingIt) {
