@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/world/angle.hpp"
+
 namespace e2e::agents {
 
 namespace {

@@ -1,6 +1,36 @@
 #include "core/world/infraction.hpp"
 
+#include <cmath>
+#include <numbers>
+
+#include "core/world/angle.hpp"
+
 namespace e2e::world {
+
+CollisionType classify_vehicle_collision(double ego_x, double ego_y, double ego_yaw,
+                                         double contact_x, double contact_y, double other_yaw) {
+  const double rel = std::abs(wrap_angle(other_yaw - ego_yaw));
+  if (rel > 0.75 * std::numbers::pi) return CollisionType::kOncoming;
+  if (rel >= 0.25 * std::numbers::pi) return CollisionType::kSide;
+  const double ahead =
+      (contact_x - ego_x) * std::cos(ego_yaw) + (contact_y - ego_y) * std::sin(ego_yaw);
+  return ahead > 0 ? CollisionType::kRearEnd : CollisionType::kRearEnded;
+}
+
+Severity vehicle_collision_severity(CollisionType type, double ego_speed_kmh) {
+  switch (type) {
+    case CollisionType::kOncoming:
+      return Severity::kCatastrophic;
+    case CollisionType::kRearEnd:
+      return ego_speed_kmh < kLowSpeedRearEndKmh ? Severity::kModerate : Severity::kSevere;
+    case CollisionType::kRearEnded:
+      return Severity::kModerate;
+    case CollisionType::kSide:
+    case CollisionType::kNone:
+      return Severity::kSevere;
+  }
+  return Severity::kSevere;
+}
 
 const char* infraction_name(InfractionKind kind) {
   switch (kind) {

@@ -76,6 +76,13 @@ struct InfractionCounters {
   int count(InfractionKind k) const { return by_kind[static_cast<int>(k)]; }
 };
 
+// How a vehicle collision happened, from the other vehicle's heading relative to the ego's
+// (oncoming beyond 135 degrees, same way within 45) and where the contact lies along the ego
+// (ahead of its centre: the ego ran into it), and its severity at the ego's speed.
+CollisionType classify_vehicle_collision(double ego_x, double ego_y, double ego_yaw,
+                                         double contact_x, double contact_y, double other_yaw);
+Severity vehicle_collision_severity(CollisionType type, double ego_speed_kmh);
+
 // "lane_line_touch", "curb_touch", ... (stable names for JSON); "none", "minor", ...
 const char* infraction_name(InfractionKind kind);
 const char* severity_name(Severity severity);

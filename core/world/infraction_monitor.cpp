@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/world/angle.hpp"
 #include "core/world/collision_groups.hpp"
 
 namespace e2e::world {
@@ -16,7 +17,7 @@ bool painted(map::odr::MarkType t) {
 }
 
 double wrap(double a) {
-  return std::remainder(a, 2 * std::numbers::pi);
+  return wrap_angle(a);
 }
 
 double cross(double ax, double ay, double bx, double by, double cx, double cy) {
@@ -185,19 +186,8 @@ void InfractionMonitor::collisions(const EgoSample& ego, const std::vector<EgoCo
       const std::size_t i = static_cast<std::size_t>(c.index - 1);
       const double other_yaw = i < vs.size() ? vs[i].yaw : ego.yaw;
       e.relative_heading = wrap(other_yaw - ego.yaw);
-      const double ahead = (c.x - ego.x) * std::cos(ego.yaw) + (c.y - ego.y) * std::sin(ego.yaw);
-      const double rel = std::abs(e.relative_heading);
-      if (rel > 0.75 * std::numbers::pi) {
-        e.collision = CollisionType::kOncoming;
-        e.severity = Severity::kCatastrophic;
-      } else if (rel < 0.25 * std::numbers::pi) {
-        e.collision = ahead > 0 ? CollisionType::kRearEnd : CollisionType::kRearEnded;
-        e.severity = ahead > 0 && ego.speed_kmh >= kLowSpeedRearEndKmh ? Severity::kSevere
-                                                                       : Severity::kModerate;
-      } else {
-        e.collision = CollisionType::kSide;
-        e.severity = Severity::kSevere;
-      }
+      e.collision = classify_vehicle_collision(ego.x, ego.y, ego.yaw, c.x, c.y, other_yaw);
+      e.severity = vehicle_collision_severity(e.collision, ego.speed_kmh);
     } else {
       e.static_kind = c.kind;
       pending_recovery_.push_back({events_.size(), ego.time_s, ego.x, ego.y});

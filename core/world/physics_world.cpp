@@ -18,6 +18,7 @@ std::unique_ptr<btRigidBody> static_body(const StaticCollider& c) {
   info.m_startWorldTransform = t;
   info.m_friction = 0.8f;
   auto body = std::make_unique<btRigidBody>(info);
+  body->forceActivationState(ISLAND_SLEEPING);
   body->setUserIndex(c.kind);
   body->setUserIndex2(c.index);
   return body;
@@ -34,6 +35,8 @@ PhysicsWorld::PhysicsWorld(std::shared_ptr<const StaticColliders> statics)
   world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                      solver_.get(), config_.get());
   world_->setGravity(btVector3(0, 0, -9.81f));
+  // Static bodies never move: keep their AABBs out of the per-step update.
+  world_->setForceUpdateAllAabbs(false);
   for (const StaticCollider& c : statics_->ground()) {
     static_bodies_.push_back(static_body(c));
     world_->addRigidBody(static_bodies_.back().get(), kGroupGround, kGroupEgo);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/world/angle.hpp"
 #include "core/world/oriented_box.hpp"
 
 namespace e2e::world {
@@ -21,10 +22,6 @@ constexpr double kMinSafetyGapM = 0.3;
 const Rgb kPalette[] = {{200, 30, 30},   {30, 60, 160},  {230, 230, 230}, {25, 25, 25},
                         {120, 120, 125}, {200, 170, 40}, {40, 120, 60},   {160, 160, 170},
                         {90, 40, 20},    {240, 120, 20}};
-
-double wrap(double a) {
-  return std::remainder(a, 2 * std::numbers::pi);
-}
 
 }  // namespace
 
@@ -116,9 +113,9 @@ void Traffic::place(TrafficVehicle& v) {
   v.prev_x = v.x;
   v.prev_y = v.y;
   v.prev_yaw = v.yaw;
-  const double moved = std::hypot(p.center.x - v.x, p.center.y - v.y);
+  const double moved = distance(p.center.x, p.center.y, v.x, v.y);
   if (moved > 1e-3 && moved < 5.0) {
-    v.wheel_steer = std::atan(v.dims.wheelbase * wrap(p.heading - v.yaw) / moved);
+    v.wheel_steer = std::atan(v.dims.wheelbase * wrap_angle(p.heading - v.yaw) / moved);
   }
   v.wheel_spin += moved / v.dims.wheel_radius;
   v.x = p.center.x;
@@ -205,7 +202,7 @@ Traffic::Constraint Traffic::leader(const TrafficVehicle& v, const EgoPresence& 
   if (ahead > 0 && ahead < 30.0 && std::abs(side) < 0.5 * (v.dims.width + ego.width) + 0.3) {
     const double gap = ahead - half - 0.5 * ego.length;
     if (gap < best.gap) {
-      best = {gap, std::max(0.0, ego.speed * std::cos(wrap(ego.yaw - v.yaw))), false, 0};
+      best = {gap, std::max(0.0, ego.speed * std::cos(wrap_angle(ego.yaw - v.yaw))), false, 0};
     }
   }
   return best;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/world/angle.hpp"
 #include "core/world/collision_groups.hpp"
 
 namespace e2e::world {
@@ -54,9 +55,9 @@ void TrafficBodies::move(const std::vector<TrafficVehicle>& vehicles, double fra
   for (std::size_t i = 0; i < vehicles.size() && i < bodies_.size(); ++i) {
     const TrafficVehicle& v = vehicles[i];
     // A respawned vehicle jumps: no sweep across the town.
-    const bool jumped = std::hypot(v.x - v.prev_x, v.y - v.prev_y) > 5.0;
+    const bool jumped = distance(v.x, v.y, v.prev_x, v.prev_y) > 5.0;
     const double u = jumped ? 1.0 : fraction;
-    const double yaw = v.prev_yaw + u * std::remainder(v.yaw - v.prev_yaw, 2 * std::numbers::pi);
+    const double yaw = v.prev_yaw + u * wrap_angle(v.yaw - v.prev_yaw);
     bodies_[i].motion->setWorldTransform(pose(v.prev_x + u * (v.x - v.prev_x),
                                               v.prev_y + u * (v.y - v.prev_y), yaw,
                                               0.5 * v.dims.height));

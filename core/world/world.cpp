@@ -204,7 +204,7 @@ EgoPresence World::presence() const {
   p.width = config_.ego.dimensions.width;
   if (measurements_.on_lane) {
     p.lane = measurements_.lane;
-    p.dist = network().locate(p.x, p.y, p.yaw).dist;
+    p.dist = location_.dist;
   }
   const map::RouteState& rs = route_state();
   if (rs.maneuver < 0) return p;
@@ -232,7 +232,7 @@ EgoSample World::sample() const {
   s.prev_x = prev_x_;
   s.prev_y = prev_y_;
   ego_->footprint(s.footprint);
-  s.location = network().locate(s.x, s.y, s.yaw);
+  s.location = location_;
   return s;
 }
 
@@ -246,7 +246,8 @@ void World::update_measurements() {
   m.speed_kmh = 3.6 * ego_->speed_mps();
   m.yaw_rate = ego_->yaw_rate();
   m.control = ego_->control();
-  const map::Location loc = network().locate(pose.position.x, pose.position.y, pose.yaw);
+  location_ = network().locate(pose.position.x, pose.position.y, pose.yaw);
+  const map::Location& loc = location_;
   m.lane = loc.lane;
   m.lane_offset_m = loc.offset;
   m.heading_error_rad = loc.heading_error;

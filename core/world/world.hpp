@@ -105,6 +105,7 @@ class World {
   std::unique_ptr<TrafficBodies> bodies_;
   std::vector<EgoContact> contacts_, substep_contacts_;
   Measurements measurements_;
+  map::Location location_;  // of the ego's centre, from the last update_measurements
   EpisodeStatus status_ = EpisodeStatus::kRunning;
   double time_ = 0, time_limit_s_ = 0;
   std::uint64_t step_ = 0;
