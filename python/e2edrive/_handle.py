@@ -3,7 +3,6 @@ collection). Subclasses set _destroy to the name of the e2e_*_destroy function."
 import ctypes
 
 from ._lib import load
-from .errors import E2EError
 
 
 class Handle:
@@ -17,8 +16,8 @@ class Handle:
 
     @property
     def _as_parameter_(self):
-        if not self._ptr:
-            raise E2EError(-5, '%s is closed' % type(self).__name__)
+        # A closed handle passes NULL: the engine answers E2E_ERR_INVALID_ARG ("... is NULL")
+        # instead of touching freed memory. (ctypes would wrap an exception raised here.)
         return self._ptr
 
     @property
