@@ -32,19 +32,19 @@ struct ConvRun {
                          bool relu) {
     conv_pack_forward_weights(g, w.data(), w_kc.data());
     std::vector<T> y(g.out_size());
-    conv2d_forward(g, x.data(), w_kc.data(), b.data(), relu, y.data(), 0, g.pixels(),
-                   scratch.data());
+    conv2d_forward(g, x.data(), w_kc.data(), b.data(), relu, y.data(), 0, g.out_h());
     return y;
   }
   // Gradients for dy; dw comes back unpadded.
-  void backward(const std::vector<T>& x, const std::vector<T>& w, const std::vector<T>& dy,
-                std::vector<T>& dx, std::vector<T>& dw, std::vector<T>& db) {
+  void backward(const std::vector<T>& x, const std::vector<T>& w, std::vector<T> dy,
+                std::vector<T>& dx, std::vector<T>& dw, std::vector<T>& db,
+                const std::vector<T>* relu_y = nullptr) {
     conv_pack_backward_weights(g, w.data(), w_ck.data());
     std::vector<T> dw_pad(static_cast<std::size_t>(g.out_c) * g.patch_stride());
     db.assign(g.out_c, T(0));
     dx.assign(g.in_size(), T(0));
-    conv2d_backward(g, x.data(), w_ck.data(), dy.data(), dw_pad.data(), db.data(), dx.data(),
-                    scratch.data());
+    conv2d_backward(g, x.data(), relu_y != nullptr ? relu_y->data() : nullptr, dy.data(),
+                    dw_pad.data(), db.data(), dx.data(), w_ck.data(), scratch.data());
     dw.resize(static_cast<std::size_t>(g.out_c) * g.patch());
     for (int o = 0; o < g.out_c; ++o)
       for (int k = 0; k < g.patch(); ++k)
@@ -62,16 +62,20 @@ TEST(Conv2dKernels, BackwardMatchesCentralDifferences) {
     std::vector<double> w = random_vector(static_cast<std::size_t>(geo.out_c) * geo.patch(), 2);
     std::vector<double> b = random_vector(geo.out_c, 3);
     const std::vector<double> r = random_vector(geo.out_size(), 4);
-    auto loss = [&] { return dot(r, run.forward(x, w, b, false)); };
-    std::vector<double> dx, dw, db;
-    run.backward(x, w, r, dx, dw, db);
-    expect_gradient_matches(dx, numeric_gradient(x, loss), "conv dx");
-    expect_gradient_matches(dw, numeric_gradient(w, loss), "conv dw");
-    expect_gradient_matches(db, numeric_gradient(b, loss), "conv db");
+    for (bool relu : {false, true}) {
+      auto loss = [&] { return dot(r, run.forward(x, w, b, relu)); };
+      const std::vector<double> y = run.forward(x, w, b, relu);
+      std::vector<double> dx, dw, db;
+      run.backward(x, w, r, dx, dw, db, relu ? &y : nullptr);
+      const std::string tag = relu ? "conv+relu " : "conv ";
+      expect_gradient_matches(dx, numeric_gradient(x, loss), tag + "dx");
+      expect_gradient_matches(dw, numeric_gradient(w, loss), tag + "dw");
+      expect_gradient_matches(db, numeric_gradient(b, loss), tag + "db");
+    }
   }
 }
 
-TEST(Conv2dKernels, ForwardOverPixelRangesEqualsWhole) {
+TEST(Conv2dKernels, ForwardOverRowRangesEqualsWhole) {
   const ConvGeometry geo{53, 148, 24, 36, 5, 5, 2, 2};
   ConvRun<float> run(geo);
   std::vector<float> x(geo.in_size()), w(static_cast<std::size_t>(geo.out_c) * geo.patch());
@@ -80,9 +84,9 @@ TEST(Conv2dKernels, ForwardOverPixelRangesEqualsWhole) {
   for (std::size_t i = 0; i < w.size(); ++i) w[i] = static_cast<float>((i * 13) % 29) / 29.f - .5f;
   const std::vector<float> whole = run.forward(x, w, b, true);
   std::vector<float> parts(geo.out_size());
-  for (int p0 = 0; p0 < geo.pixels(); p0 += 301)
-    conv2d_forward(geo, x.data(), run.w_kc.data(), b.data(), true, parts.data(), p0,
-                   std::min(geo.pixels(), p0 + 301), run.scratch.data());
+  for (int r0 = 0; r0 < geo.out_h(); r0 += 7)
+    conv2d_forward(geo, x.data(), run.w_kc.data(), b.data(), true, parts.data(), r0,
+                   std::min(geo.out_h(), r0 + 7));
   EXPECT_EQ(parts, whole);
 }
 

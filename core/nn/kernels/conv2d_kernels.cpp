@@ -15,7 +15,7 @@ constexpr int kRowMultiple = 8;  // the AVX-512 tile height; the other tiles div
 template <typename T>
 void im2col(const ConvGeometry& g, const T* x, int p0, int p1, T* rows, std::ptrdiff_t ld) {
   const int ow = g.out_w();
-  const std::size_t run = static_cast<std::size_t>(g.kernel_w) * g.in_c;
+  const int run = g.kernel_w * g.in_c;
   for (int p = p0; p < p1; ++p) {
     const int oy = p / ow, ox = p % ow;
     T* dst = rows + (p - p0) * ld;
@@ -23,7 +23,7 @@ void im2col(const ConvGeometry& g, const T* x, int p0, int p1, T* rows, std::ptr
       const T* src = x + (static_cast<std::size_t>(oy * g.stride_h + kh) * g.in_w +
                           static_cast<std::size_t>(ox) * g.stride_w) *
                              g.in_c;
-      std::memcpy(dst + kh * run, src, run * sizeof(T));
+      std::memcpy(dst + kh * run, src, sizeof(T) * run);
     }
   }
 }
@@ -83,35 +83,46 @@ void conv_pack_backward_weights(const ConvGeometry& g, const T* w, T* w_ck) {
 
 template <typename T>
 void conv2d_forward(const ConvGeometry& g, const T* x, const T* w_kc, const T* bias, bool relu,
-                    T* y, int p0, int p1, T* scratch) {
-  const int chunk = conv_chunk_rows(g);
-  const std::ptrdiff_t ld = g.patch_stride();
-  for (int c0 = p0; c0 < p1; c0 += chunk) {
-    const int c1 = std::min(p1, c0 + chunk);
-    im2col(g, x, c0, c1, scratch, ld);
+                    T* y, int row0, int row1) {
+  // Within one output row, consecutive pixels' patches start stride_w pixels apart and each
+  // kernel row of a patch is a contiguous run: A is read from x in place, one segment per
+  // kernel row.
+  const int ow = g.out_w();
+  for (int oy = row0; oy < row1; ++oy) {
     GemmArgs<T> mm;
-    mm.m = c1 - c0, mm.n = g.out_c, mm.k = g.patch();
-    mm.a = scratch, mm.lda = ld;
+    mm.m = ow, mm.n = g.out_c, mm.k = g.patch();
+    mm.a = x + static_cast<std::size_t>(oy) * g.stride_h * g.in_w * g.in_c;
+    mm.lda = static_cast<std::ptrdiff_t>(g.stride_w) * g.in_c;
+    mm.a_segment = g.kernel_w * g.in_c;
+    mm.a_segment_stride = static_cast<std::ptrdiff_t>(g.in_w) * g.in_c;
     mm.b = w_kc, mm.ldb = g.out_c_stride();
-    mm.c = y + static_cast<std::size_t>(c0) * g.out_c, mm.ldc = g.out_c;
+    mm.c = y + static_cast<std::size_t>(oy) * ow * g.out_c, mm.ldc = g.out_c;
     mm.bias = bias, mm.relu = relu;
     gemm(mm);
   }
 }
 
 template <typename T>
-void conv2d_backward(const ConvGeometry& g, const T* x, const T* w_ck, const T* dy, T* dw, T* db,
-                     T* dx, T* scratch) {
+void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw, T* db, T* dx,
+                     const T* w_ck, T* scratch) {
   const int chunk = conv_chunk_rows(g), pixels = g.pixels(), oc = g.out_c;
   const std::ptrdiff_t ld = g.patch_stride();
   T* rows = scratch;
   T* dy_t = scratch + static_cast<std::size_t>(chunk) * ld;
-  for (int p = 0; p < pixels; ++p)
-    for (int o = 0; o < oc; ++o) db[o] += dy[static_cast<std::size_t>(p) * oc + o];
   if (dx != nullptr) std::fill(dx, dx + g.in_size(), T(0));
   for (int c0 = 0; c0 < pixels; c0 += chunk) {
     const int c1 = std::min(pixels, c0 + chunk), n = c1 - c0;
-    const T* dy_chunk = dy + static_cast<std::size_t>(c0) * oc;
+    T* dy_chunk = dy + static_cast<std::size_t>(c0) * oc;
+    const std::size_t count = static_cast<std::size_t>(n) * oc;
+    if (y != nullptr) {
+      const T* y_chunk = y + static_cast<std::size_t>(c0) * oc;
+      for (std::size_t i = 0; i < count; ++i) {
+        const T v = dy_chunk[i];
+        dy_chunk[i] = y_chunk[i] > T(0) ? v : T(0);
+      }
+    }
+    for (int p = 0; p < n; ++p)
+      for (int o = 0; o < oc; ++o) db[o] += dy_chunk[static_cast<std::size_t>(p) * oc + o];
     im2col(g, x, c0, c1, rows, ld);
     // dw[o][k] += sum_p dy[p][o] * rows[p][k]: A is dy read column-major.
     GemmArgs<T> wg;
@@ -136,13 +147,13 @@ void conv2d_backward(const ConvGeometry& g, const T* x, const T* w_ck, const T* 
   }
 }
 
-#define E2E_CONV_INSTANTIATE(T)                                                                   \
-  template void conv_pack_forward_weights<T>(const ConvGeometry&, const T*, T*);                  \
-  template void conv_pack_backward_weights<T>(const ConvGeometry&, const T*, T*);                 \
-  template void conv2d_forward<T>(const ConvGeometry&, const T*, const T*, const T*, bool, T*,    \
-                                  int, int, T*);                                                  \
-  template void conv2d_backward<T>(const ConvGeometry&, const T*, const T*, const T*, T*, T*, T*, \
-                                   T*);
+#define E2E_CONV_INSTANTIATE(T)                                                                \
+  template void conv_pack_forward_weights<T>(const ConvGeometry&, const T*, T*);               \
+  template void conv_pack_backward_weights<T>(const ConvGeometry&, const T*, T*);              \
+  template void conv2d_forward<T>(const ConvGeometry&, const T*, const T*, const T*, bool, T*, \
+                                  int, int);                                                   \
+  template void conv2d_backward<T>(const ConvGeometry&, const T*, const T*, T*, T*, T*, T*,    \
+                                   const T*, T*);
 E2E_CONV_INSTANTIATE(float)
 E2E_CONV_INSTANTIATE(double)
 #undef E2E_CONV_INSTANTIATE

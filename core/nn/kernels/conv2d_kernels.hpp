@@ -1,9 +1,10 @@
 #pragma once
-// 2-D convolution with valid padding on HWC images (channels innermost), as patch matrices and
-// GEMM: a chunk of output pixels at a time is unrolled into patch rows (im2col) that stay in L2,
-// then one GEMM gives the outputs (forward), the weight gradient and the patch gradient, which is
-// added back into the input gradient (col2im). Templated on the scalar so the gradient check can
-// run the very same code in double.
+// 2-D convolution with valid padding on HWC images (channels innermost) as GEMMs over patch
+// matrices. The forward pass reads the patches in place (a segmented A, see gemm.hpp); the
+// backward pass unrolls a chunk of output pixels at a time into patch rows that stay in L2
+// (im2col), gets the weight gradient and the patch gradient from two GEMMs and adds the latter
+// back onto the input gradient (col2im). Templated on the scalar so the gradient check runs the
+// very same code in double.
 #include <cstddef>
 
 namespace e2e::nn {
@@ -26,9 +27,9 @@ struct ConvGeometry {
   std::size_t out_size() const { return static_cast<std::size_t>(pixels()) * out_c; }
 };
 
-// Output pixels per chunk: patch rows of about 128 KiB, a multiple of the GEMM's row tile.
+// Output pixels per backward chunk: patch rows of about 128 KiB, a multiple of the row tile.
 int conv_chunk_rows(const ConvGeometry& g);
-// Scratch of one thread: the patch rows of a chunk and the transposed output gradient of one.
+// Backward scratch of one thread: a chunk's patch rows and its transposed output gradient.
 std::size_t conv_scratch_floats(const ConvGeometry& g);
 
 // Weights are kept as w[out_c][patch] (patch in kernel-row, kernel-column, channel order).
@@ -39,15 +40,16 @@ void conv_pack_forward_weights(const ConvGeometry& g, const T* w, T* w_kc);
 template <typename T>
 void conv_pack_backward_weights(const ConvGeometry& g, const T* w, T* w_ck);
 
-// y[pixel][out_c] for the output pixels [p0, p1) of one image, with bias and optional ReLU.
+// y[pixel][out_c] for the output rows [row0, row1) of one image, with bias and optional ReLU.
 template <typename T>
 void conv2d_forward(const ConvGeometry& g, const T* x, const T* w_kc, const T* bias, bool relu,
-                    T* y, int p0, int p1, T* scratch);
+                    T* y, int row0, int row1);
 
 // One image's share of the gradients: adds to dw[out_c][patch_stride] and db[out_c], and, when
-// dx is not null, writes the input gradient. dy must already be masked by the ReLU.
+// dx is not null, writes the input gradient. With a fused ReLU pass its output y: dy is then
+// masked in place (y null: no ReLU).
 template <typename T>
-void conv2d_backward(const ConvGeometry& g, const T* x, const T* w_ck, const T* dy, T* dw, T* db,
-                     T* dx, T* scratch);
+void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw, T* db, T* dx,
+                     const T* w_ck, T* scratch);
 
 }  // namespace e2e::nn

@@ -16,11 +16,13 @@ struct CropGeometry {
   std::size_t out_size() const { return static_cast<std::size_t>(out_h()) * out_w() * channels; }
 };
 
+// One image; with `normalise` the kept pixels also go through x / 255 - 0.5 (crop followed by
+// normalise, in one pass over the camera bytes).
 template <typename In, typename T>
-void crop_forward(const CropGeometry& g, const In* x, T* y);
-// dx (one image) gets dy inside the kept window and zero elsewhere.
+void crop_forward(const CropGeometry& g, const In* x, T* y, bool normalise = false);
+// dx (one image) gets dy inside the kept window (divided by 255 with `normalise`), zero elsewhere.
 template <typename T>
-void crop_backward(const CropGeometry& g, const T* dy, T* dx);
+void crop_backward(const CropGeometry& g, const T* dy, T* dx, bool normalise = false);
 
 // y = x / 255 - 0.5: camera bytes to [-0.5, 0.5].
 template <typename In, typename T>

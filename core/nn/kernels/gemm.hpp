@@ -22,6 +22,12 @@ struct GemmArgs {
   const T* a = nullptr;
   std::ptrdiff_t lda = 0;
   bool a_col_major = false;
+  // Row-major A made of segments of a_segment contiguous values, a_segment_stride apart:
+  // A(i, p) = a[i * lda + (p / a_segment) * a_segment_stride + p % a_segment]. This reads the
+  // patches of a convolution straight from a channels-last image (one segment per kernel row),
+  // so the forward pass needs no im2col copy. 0: one segment of k.
+  int a_segment = 0;
+  std::ptrdiff_t a_segment_stride = 0;
   // B(p, j) = b[p * ldb + j], rows padded as above.
   const T* b = nullptr;
   std::ptrdiff_t ldb = 0;
@@ -30,7 +36,7 @@ struct GemmArgs {
   std::ptrdiff_t ldc = 0;
   bool accumulate = false;  // C += A B instead of C = A B
   const T* bias = nullptr;  // n values added to every row (not with accumulate)
-  bool relu = false;        // C = max(C, 0) at the end (not with accumulate)
+  bool relu = false;        // C = max(C, 0) on the final result
 };
 
 void gemm(const GemmArgs<float>& args);

@@ -23,8 +23,10 @@ struct Tile {
   std::ptrdiff_t ldc;
   const T* bias;  // non-null: start from the bias instead of zero
   int k;
-  int tail;     // valid lanes in the last vector, 1..kLanes
-  bool load_c;  // start from C (accumulating, or a later depth block)
+  int segment;                    // row-major A: k is walked in segments of this many values ...
+  std::ptrdiff_t segment_stride;  // ... whose starts are this far apart
+  int tail;                       // valid lanes in the last vector, 1..kLanes
+  bool load_c;                    // start from C (accumulating, or a later depth block)
   bool relu;
 };
 
@@ -50,7 +52,10 @@ void run_gemm(const GemmArgs<T>& g) {
   for (int j0 = 0; j0 < g.n; j0 += V * L) {
     const int width = std::min(V * L, g.n - j0);
     const int nv = (width + L - 1) / L;
-    const int kc = std::max(1, Kernel::kBlockFloats / (nv * L));
+    // Segmented A: depth blocks hold whole segments.
+    const int segment = (g.a_segment > 0 && !g.a_col_major) ? g.a_segment : 0;
+    int kc = std::max(1, Kernel::kBlockFloats / (nv * L));
+    if (segment > 0) kc = std::max(1, kc / segment) * segment;
     Tile<T> t{};
     t.lda = g.lda;
     t.ldb = g.ldb;
@@ -60,6 +65,10 @@ void run_gemm(const GemmArgs<T>& g) {
     do {
       const int kb = std::min(kc, g.k - p0);
       t.k = kb;
+      t.segment = segment > 0 ? segment : std::max(kb, 1);
+      t.segment_stride = segment > 0 ? g.a_segment_stride : 0;
+      const std::ptrdiff_t a_depth =
+          segment > 0 ? static_cast<std::ptrdiff_t>(p0 / segment) * g.a_segment_stride : p0;
       t.load_c = g.accumulate || p0 > 0;
       t.bias = (!t.load_c && g.bias != nullptr) ? g.bias + j0 : nullptr;
       t.relu = g.relu && p0 + kb >= g.k;
@@ -67,7 +76,7 @@ void run_gemm(const GemmArgs<T>& g) {
       for (int i0 = 0; i0 < g.m; i0 += R) {
         const int mr = std::min(R, g.m - i0);
         t.a = g.a_col_major ? g.a + i0 + static_cast<std::ptrdiff_t>(p0) * g.lda
-                            : g.a + static_cast<std::ptrdiff_t>(i0) * g.lda + p0;
+                            : g.a + static_cast<std::ptrdiff_t>(i0) * g.lda + a_depth;
         t.c = g.c + static_cast<std::ptrdiff_t>(i0) * g.ldc + j0;
         table[static_cast<std::size_t>((mr - 1) * V + nv - 1)](t);
       }

@@ -28,8 +28,9 @@ struct Portable {
       }
     for (int p = 0; p < t.k; ++p) {
       const T* b = t.b + p * t.ldb;
+      const std::ptrdiff_t depth = (p / t.segment) * t.segment_stride + p % t.segment;
       for (int i = 0; i < MR; ++i) {
-        const T a = ColA ? t.a[i + p * t.lda] : t.a[i * t.lda + p];
+        const T a = ColA ? t.a[i + p * t.lda] : t.a[i * t.lda + depth];
         for (int j = 0; j < W; ++j) acc[i][j] += a * b[j];
       }
     }

@@ -1,0 +1,244 @@
+#include "core/nn/model/model.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "core/base/error.hpp"
+#include "core/nn/optim/gradient_clip.hpp"
+#include "core/nn/optim/mse_loss.hpp"
+
+namespace e2e::nn {
+namespace {
+
+constexpr int kMaxThreads = 256;
+
+int resolve_threads(int threads) {
+  if (threads < 0) fail(ErrorCode::kInvalidArg, "threads must be 0 (all cores) or positive");
+  return std::min(kMaxThreads, threads == 0 ? std::max(1, omp_get_num_procs()) : threads);
+}
+
+const char* non_finite_name(float v) {
+  return std::isnan(v) ? "NaN" : "infinite";
+}
+
+}  // namespace
+
+Model::Model(ModelSpec spec, const ModelOptions& options)
+    : spec_(std::move(spec)), options_(options), threads_(resolve_threads(options.threads)) {
+  build_layers();
+  params_.allocate();
+  initialize_parameters(params_, options_.seed);
+  adam_.reset(params_.count());
+  loss_weights_.assign(static_cast<std::size_t>(outputs()), 1.0f);
+}
+
+Model::~Model() = default;
+
+std::size_t Model::image_bytes_per_sample() const {
+  return static_cast<std::size_t>(spec_.sequence) * spec_.image_h * spec_.image_w * spec_.image_c;
+}
+
+std::size_t Model::features_per_sample() const {
+  return static_cast<std::size_t>(spec_.sequence) * spec_.features_per_step();
+}
+
+int Model::outputs() const {
+  return layers_.back()->out_dims().c;
+}
+
+void Model::set_threads(int threads) {
+  threads_ = resolve_threads(threads);
+}
+
+void Model::set_loss_weights(const float* weights, std::size_t count) {
+  if (count != static_cast<std::size_t>(outputs()))
+    fail(ErrorCode::kInvalidArg, "loss weights: " + std::to_string(count) +
+                                     " given, the model has " + std::to_string(outputs()) +
+                                     " outputs");
+  for (std::size_t i = 0; i < count; ++i)
+    if (!std::isfinite(weights[i]) || weights[i] < 0)
+      fail(ErrorCode::kInvalidArg,
+           "loss weights[" + std::to_string(i) + "] must be finite and not negative");
+  loss_weights_.assign(weights, weights + count);
+}
+
+void Model::check_batch(const BatchView& in) const {
+  if (in.samples < 1) fail(ErrorCode::kInvalidArg, "samples must be at least 1");
+  const std::size_t n = static_cast<std::size_t>(in.samples);
+  if (in.images == nullptr) fail(ErrorCode::kInvalidArg, "images is NULL");
+  if (in.image_bytes != n * image_bytes_per_sample()) {
+    std::ostringstream o;
+    o << "images has " << in.image_bytes << " bytes; " << n << " samples of this model need " << n
+      << " x " << spec_.sequence << " x " << spec_.image_h << " x " << spec_.image_w << " x "
+      << spec_.image_c << " = " << n * image_bytes_per_sample()
+      << " (samples x steps x height x width x channels, uint8)";
+    fail(ErrorCode::kInvalidArg, o.str());
+  }
+  const std::size_t per_step = static_cast<std::size_t>(spec_.features_per_step());
+  if (in.feature_count != n * features_per_sample()) {
+    std::ostringstream o;
+    o << "features has " << in.feature_count << " floats; " << n << " samples need " << n << " x "
+      << spec_.sequence << " x " << per_step << " = " << n * features_per_sample() << " (";
+    for (std::size_t i = 0; i < spec_.vectors.size(); ++i)
+      o << (i ? " + " : "") << spec_.vectors[i].name << " " << spec_.vectors[i].size;
+    o << " per step)";
+    fail(ErrorCode::kInvalidArg, o.str());
+  }
+  if (per_step > 0 && in.features == nullptr) fail(ErrorCode::kInvalidArg, "features is NULL");
+  for (std::size_t i = 0; i < in.feature_count; ++i) {
+    if (std::isfinite(in.features[i])) continue;
+    const std::size_t sample = i / features_per_sample();
+    const std::size_t step = i / per_step % spec_.sequence;
+    std::size_t element = i % per_step;
+    std::string input;
+    for (const VectorInput& v : spec_.vectors) {
+      if (element < static_cast<std::size_t>(v.size)) {
+        input = v.name;
+        break;
+      }
+      element -= static_cast<std::size_t>(v.size);
+    }
+    fail(ErrorCode::kInvalidArg, "features[" + std::to_string(i) + "] is " +
+                                     non_finite_name(in.features[i]) + " (sample " +
+                                     std::to_string(sample) + ", step " + std::to_string(step) +
+                                     ", " + input + "[" + std::to_string(element) + "])");
+  }
+}
+
+void Model::check_targets(int samples, const float* targets, std::size_t count) const {
+  const std::size_t want = static_cast<std::size_t>(samples) * outputs();
+  if (targets == nullptr) fail(ErrorCode::kInvalidArg, "targets is NULL");
+  if (count != want)
+    fail(ErrorCode::kInvalidArg,
+         "targets has " + std::to_string(count) + " floats; " + std::to_string(samples) +
+             " samples x " + std::to_string(outputs()) + " outputs = " + std::to_string(want));
+  for (std::size_t i = 0; i < count; ++i)
+    if (!std::isfinite(targets[i]))
+      fail(ErrorCode::kInvalidArg,
+           "targets[" + std::to_string(i) + "] is " + non_finite_name(targets[i]) + " (sample " +
+               std::to_string(i / outputs()) + ", output " + std::to_string(i % outputs()) + ")");
+}
+
+// Lays out every buffer for `samples`, measuring first; only a larger batch or another thread
+// count than before allocates.
+void Model::ensure_capacity(int samples) {
+  if (samples <= capacity_samples_ && threads_ == capacity_threads_) return;
+  const int cap = std::max(samples, capacity_threads_ == threads_ ? capacity_samples_ : 0);
+  std::vector<float*> scratch(layers_.size());
+  std::vector<int> rows_in(layers_.size());
+  outputs_.assign(layers_.size(), nullptr);
+  grads_.assign(layers_.size(), nullptr);
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 0)
+      arena_.begin_measure();
+    else
+      arena_.begin_allocate(arena_.used());
+    int rows = cap * spec_.sequence;
+    for (std::size_t i = 0; i < layers_.size(); ++i) {
+      const Layer& l = *layers_[i];
+      rows_in[i] = rows;
+      rows = l.output_rows(rows);
+      const std::size_t out = static_cast<std::size_t>(rows) * l.out_dims().size();
+      outputs_[i] = arena_.take_floats(out);
+      grads_[i] = arena_.take_floats(out);
+      scratch[i] = arena_.take_floats(l.scratch_floats(rows_in[i], threads_));
+    }
+  }
+  for (std::size_t i = 0; i < layers_.size(); ++i) layers_[i]->set_scratch(scratch[i], rows_in[i]);
+  capacity_samples_ = cap;
+  capacity_threads_ = threads_;
+}
+
+void Model::forward(const BatchView& in, bool training) {
+  RunContext ctx;
+  ctx.threads = threads_;
+  ctx.training = training;
+  ctx.seed = options_.seed;
+  ctx.step = adam_.steps();
+  ctx.features = in.features;
+  ctx.feature_stride = spec_.features_per_step();
+  int rows = in.samples * spec_.sequence;
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    LayerData d;
+    if (i == 0)
+      d.x_bytes = in.images;
+    else
+      d.x = outputs_[i - 1];
+    d.y = outputs_[i];
+    d.rows = rows;
+    layers_[i]->forward(d, ctx);
+    rows = layers_[i]->output_rows(rows);
+  }
+}
+
+void Model::backward(const BatchView& in) {
+  RunContext ctx;
+  ctx.threads = threads_;
+  ctx.training = true;
+  ctx.seed = options_.seed;
+  ctx.step = adam_.steps();
+  ctx.features = in.features;
+  ctx.feature_stride = spec_.features_per_step();
+  std::vector<int> rows_in(layers_.size());
+  int rows = in.samples * spec_.sequence;
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    rows_in[i] = rows;
+    rows = layers_[i]->output_rows(rows);
+  }
+  for (std::size_t i = layers_.size(); i-- > 0;) {
+    Layer& l = *layers_[i];
+    if (!l.has_parameters() && !needs_input_grad_[i]) continue;
+    LayerData d;
+    if (i == 0)
+      d.x_bytes = in.images;
+    else
+      d.x = outputs_[i - 1];
+    d.y = outputs_[i];
+    d.dy = grads_[i];
+    d.dx = needs_input_grad_[i] ? grads_[i - 1] : nullptr;
+    d.rows = rows_in[i];
+    l.backward(d, ctx);
+  }
+}
+
+void Model::predict(const BatchView& in, float* out, std::size_t out_count) {
+  check_batch(in);
+  const std::size_t need = static_cast<std::size_t>(in.samples) * outputs();
+  if (out == nullptr) fail(ErrorCode::kInvalidArg, "output buffer is NULL");
+  if (out_count < need)
+    fail(ErrorCode::kBufferTooSmall, "output buffer holds " + std::to_string(out_count) +
+                                         " floats, " + std::to_string(in.samples) + " samples x " +
+                                         std::to_string(outputs()) + " outputs need " +
+                                         std::to_string(need));
+  ensure_capacity(in.samples);
+  forward(in, false);
+  std::memcpy(out, output(), sizeof(float) * need);
+}
+
+double Model::train_step(const BatchView& in, const float* targets, std::size_t target_count) {
+  check_batch(in);
+  check_targets(in.samples, targets, target_count);
+  ensure_capacity(in.samples);
+  forward(in, true);
+  const double loss = mse_loss<float>(in.samples, outputs(), output(), targets,
+                                      loss_weights_.data(), grads_.back());
+  backward(in);
+  last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
+  adam_.step(options_.adam, params_.values(), params_.grads());
+  params_.mark_changed();
+  return loss;
+}
+
+double Model::evaluate_loss(const BatchView& in, const float* targets, std::size_t target_count) {
+  check_batch(in);
+  check_targets(in.samples, targets, target_count);
+  ensure_capacity(in.samples);
+  forward(in, false);
+  return mse_loss<float>(in.samples, outputs(), output(), targets, loss_weights_.data(), nullptr);
+}
+
+}  // namespace e2e::nn

@@ -1,0 +1,100 @@
+#pragma once
+// A trainable model built from a ModelSpec: layers, parameters, Adam state and one arena for
+// activations, gradients and kernel scratch. Inputs are caller buffers used in place: images as
+// samples x steps x H x W x C bytes, vector inputs as samples x steps x features floats (the
+// spec's inputs concatenated in order), targets and outputs as samples x outputs floats.
+// Not thread-safe: one model is used by one thread at a time; its kernels use `threads` threads.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/nn/layers/layer.hpp"
+#include "core/nn/model/model_spec.hpp"
+#include "core/nn/model/parameter_set.hpp"
+#include "core/nn/optim/adam.hpp"
+#include "core/nn/tensor/arena.hpp"
+
+namespace e2e::nn {
+
+struct ModelOptions {
+  std::uint64_t seed = 1;  // weight initialisation and dropout masks
+  int threads = 0;         // 0: every core
+  AdamConfig adam;
+  double clip_norm = 0;  // clip gradients to this global L2 norm; 0: no clipping
+};
+
+struct BatchView {
+  int samples = 0;
+  const std::uint8_t* images = nullptr;
+  std::size_t image_bytes = 0;
+  const float* features = nullptr;
+  std::size_t feature_count = 0;
+};
+
+class Model {
+ public:
+  // Builds the layers (Error(kFormat) naming the spec line if they do not fit together) and
+  // initialises the weights from options.seed.
+  Model(ModelSpec spec, const ModelOptions& options);
+  ~Model();
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+
+  const ModelSpec& spec() const noexcept { return spec_; }
+  const ModelOptions& options() const noexcept { return options_; }
+  std::size_t image_bytes_per_sample() const;
+  std::size_t features_per_sample() const;
+  int outputs() const;
+  int threads() const noexcept { return threads_; }
+
+  void set_threads(int threads);
+  void set_adam(const AdamConfig& adam) { options_.adam = adam; }
+  void set_clip_norm(double clip_norm) { options_.clip_norm = clip_norm; }
+  // One weight per output (all 1 by default); Error(kInvalidArg) for a wrong count or a
+  // negative or non-finite weight.
+  void set_loss_weights(const float* weights, std::size_t count);
+  const std::vector<float>& loss_weights() const noexcept { return loss_weights_; }
+
+  // out gets samples x outputs floats; out_count is its capacity.
+  void predict(const BatchView& in, float* out, std::size_t out_count);
+  // Forward, MSE, backward, clipping and one Adam step; returns the loss before the step.
+  double train_step(const BatchView& in, const float* targets, std::size_t target_count);
+  double evaluate_loss(const BatchView& in, const float* targets, std::size_t target_count);
+
+  ParameterSet& parameters() noexcept { return params_; }
+  const ParameterSet& parameters() const noexcept { return params_; }
+  Adam& optimizer() noexcept { return adam_; }
+  const Adam& optimizer() const noexcept { return adam_; }
+  double last_gradient_norm() const noexcept { return last_gradient_norm_; }
+  const std::vector<std::unique_ptr<Layer>>& layers() const noexcept { return layers_; }
+  // Bytes held for activations, gradients and scratch (grows with the largest batch seen).
+  std::size_t arena_bytes() const noexcept { return arena_.capacity(); }
+
+ private:
+  void build_layers();
+  void check_batch(const BatchView& in) const;
+  void check_targets(int samples, const float* targets, std::size_t count) const;
+  void ensure_capacity(int samples);
+  void forward(const BatchView& in, bool training);
+  void backward(const BatchView& in);
+  const float* output() const { return outputs_.back(); }
+
+  ModelSpec spec_;
+  ModelOptions options_;
+  int threads_ = 1;
+  std::vector<std::unique_ptr<Layer>> layers_;
+  std::vector<bool> needs_input_grad_;
+  ParameterSet params_;
+  Adam adam_;
+  std::vector<float> loss_weights_;
+  double last_gradient_norm_ = 0;
+
+  Arena arena_;
+  int capacity_samples_ = 0;
+  int capacity_threads_ = 0;
+  std::vector<float*> outputs_, grads_;
+};
+
+}  // namespace e2e::nn
