@@ -92,7 +92,7 @@ struct Lane {
   LaneId left = kNoLane, right = kNoLane;
   bool left_same_direction = false, right_same_direction = false;
   // From entry to exit, at most 0.5 m apart, denser on tight curves, and at every break of
-  // geometry, width, lane offset or mark; first at dist 0, last at dist length.
+  // geometry, width or lane offset; first at dist 0, last at dist length.
   std::vector<LanePoint> samples;
   std::vector<SpeedZone> speed;  // first at dist 0; meaningful for drivable lanes
 };
