@@ -219,7 +219,8 @@ void Model::predict(const BatchView& in, float* out, std::size_t out_count) {
   std::memcpy(out, output(), sizeof(float) * need);
 }
 
-double Model::train_step(const BatchView& in, const float* targets, std::size_t target_count) {
+double Model::compute_gradients(const BatchView& in, const float* targets,
+                                std::size_t target_count) {
   check_batch(in);
   check_targets(in.samples, targets, target_count);
   ensure_capacity(in.samples);
@@ -227,6 +228,11 @@ double Model::train_step(const BatchView& in, const float* targets, std::size_t 
   const double loss = mse_loss<float>(in.samples, outputs(), output(), targets,
                                       loss_weights_.data(), grads_.back());
   backward(in);
+  return loss;
+}
+
+double Model::train_step(const BatchView& in, const float* targets, std::size_t target_count) {
+  const double loss = compute_gradients(in, targets, target_count);
   last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
   adam_.step(options_.adam, params_.values(), params_.grads());
   params_.mark_changed();

@@ -61,6 +61,8 @@ class Model {
   void predict(const BatchView& in, float* out, std::size_t out_count);
   // Forward, MSE, backward, clipping and one Adam step; returns the loss before the step.
   double train_step(const BatchView& in, const float* targets, std::size_t target_count);
+  // Forward, MSE and backward only: parameters().grads() then hold d loss / d weights.
+  double compute_gradients(const BatchView& in, const float* targets, std::size_t target_count);
   double evaluate_loss(const BatchView& in, const float* targets, std::size_t target_count);
 
   ParameterSet& parameters() noexcept { return params_; }
