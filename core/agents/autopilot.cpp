@@ -85,9 +85,17 @@ double Autopilot::steer(const world::World& world) const {
   const double yaw = m.pose.yaw;
   const double rx = m.pose.position.x - 0.5 * wheelbase * std::cos(yaw);
   const double ry = m.pose.position.y - 0.5 * wheelbase * std::sin(yaw);
-  const map::RoutePoint target =
-      world.route().point_at(m.route_progress_m - 0.5 * wheelbase + lookahead);
-  const double dx = target.position.x - rx, dy = target.position.y - ry;
+  const map::Route& route = world.route();
+  const double at = m.route_progress_m - 0.5 * wheelbase + lookahead;
+  const map::RoutePoint target = route.point_at(at);
+  // In tight turns the outer front corner swings wide of the path the rear axle follows; aiming
+  // a little inside the curve keeps it off the next road's centre line, as drivers do.
+  const double curvature_ahead =
+      wrap(route.point_at(at + 1.0).heading - route.point_at(at - 1.0).heading) / 2.0;
+  const double inside = std::clamp(params_.corner_cut_m2 * curvature_ahead, -0.4, 0.4);
+  const double tx = target.position.x - std::sin(target.heading) * inside;
+  const double ty = target.position.y + std::cos(target.heading) * inside;
+  const double dx = tx - rx, dy = ty - ry;
   const double ld = std::max(std::hypot(dx, dy), 1.0);
   const double alpha = wrap(std::atan2(dy, dx) - yaw);
   const double curvature = 2.0 * std::sin(alpha) / ld;  // + left

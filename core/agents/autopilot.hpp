@@ -22,6 +22,7 @@ namespace e2e::agents {
 struct AutopilotParams {
   double speed_below_limit_kmh = 10.0;
   double lookahead_m = 3.0, lookahead_s = 0.45;
+  double corner_cut_m2 = 2.0;     // aim this x curvature inside tight curves (0.3 m at R = 7 m)
   double lateral_accel = 2.0;     // m/s^2 in curves
   double comfort_decel = 2.5;     // m/s^2 for planned slowing
   double yellow_max_decel = 4.0;  // stop on yellow only if this suffices
