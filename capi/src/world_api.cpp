@@ -1,0 +1,273 @@
+// e2e_world_*: episodes, stepping, measurements, observations, status, infractions and scores.
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "capi/src/api_guard.hpp"
+#include "capi/src/world_handle.hpp"
+#include "capi/src/world_observation.hpp"
+#include "capi/src/world_params.hpp"
+#include "core/map/seeded_random.hpp"
+#include "core/world/infraction.hpp"
+#include "core/world/leaderboard_score.hpp"
+#include "e2e/e2e.h"
+
+using e2e::ErrorCode;
+using e2e::fail;
+using e2e::capi::api_call;
+using e2e::capi::require_arg;
+using e2e::capi::require_params;
+using e2e::capi::world_with_episode;
+
+static_assert(static_cast<int>(e2e::world::EpisodeStatus::kTimeLimit) == E2E_EPISODE_TIME_LIMIT);
+static_assert(static_cast<int>(e2e::world::EpisodeStatus::kCollision) == E2E_EPISODE_COLLISION);
+static_assert(e2e::world::kInfractionKinds == E2E_INFRACTION_KINDS);
+static_assert(e2e::world::kInfractionKinds <= E2E_INFRACTION_KIND_CAPACITY);
+static_assert(static_cast<int>(e2e::world::InfractionKind::kRouteCompleted) ==
+              E2E_INFRACTION_ROUTE_COMPLETED);
+static_assert(static_cast<int>(e2e::world::Severity::kCatastrophic) == E2E_SEVERITY_CATASTROPHIC);
+static_assert(static_cast<int>(e2e::world::LightState::kRed) == E2E_LIGHT_RED);
+
+namespace {
+
+// Writes a full struct into a caller's one of possibly smaller (older) struct_size.
+template <typename T>
+void write_sized(const T& value, T* out) {
+  std::memcpy(out, &value, std::min<std::size_t>(out->struct_size, sizeof(T)));
+}
+
+}  // namespace
+
+extern "C" {
+
+E2E_API e2e_status_t e2e_world_default_params(e2e_world_params_t* params) {
+  return api_call("e2e_world_default_params", [&] {
+    require_arg(params, "params");
+    *params = e2e::capi::default_world_params();
+  });
+}
+
+E2E_API e2e_status_t e2e_world_create(e2e_world_t** out) {
+  return api_call("e2e_world_create", [&] {
+    require_arg(out, "out");
+    *out = nullptr;
+    *out = new e2e_world();
+  });
+}
+
+E2E_API e2e_status_t e2e_world_destroy(e2e_world_t* world) {
+  return api_call("e2e_world_destroy", [&] { delete world; });
+}
+
+E2E_API e2e_status_t e2e_world_reset(e2e_world_t* world, const e2e_world_params_t* params) {
+  return api_call("e2e_world_reset", [&] {
+    require_arg(world, "world");
+    e2e::capi::reset_world(*world, e2e::capi::read_world_params(params, "params"));
+  });
+}
+
+E2E_API e2e_status_t e2e_world_step(e2e_world_t* world, const e2e_control_t* control) {
+  return api_call("e2e_world_step", [&] {
+    e2e_world& w = world_with_episode(world);
+    require_arg(control, "control");
+    e2e::capi::step_world(w, *control);
+  });
+}
+
+E2E_API e2e_status_t e2e_world_step_expert(e2e_world_t* world, e2e_control_t* expert_label_out,
+                                           int32_t* noisy_out) {
+  return api_call("e2e_world_step_expert", [&] {
+    e2e_world& w = world_with_episode(world);
+    const e2e::agents::ExpertStep s = e2e::capi::step_world_expert(w);
+    if (expert_label_out) *expert_label_out = e2e::capi::to_c_control(s.expert);
+    if (noisy_out) *noisy_out = s.noisy ? 1 : 0;
+  });
+}
+
+E2E_API e2e_status_t e2e_world_get_measurements(const e2e_world_t* world, e2e_measurements_t* out) {
+  return api_call("e2e_world_get_measurements", [&] {
+    const e2e_world& w = world_with_episode(world);
+    require_params(out, "out");
+    const e2e::world::Measurements& m = w.world.measurements();
+    e2e_measurements_t v{};
+    v.struct_size = out->struct_size;
+    v.time_s = m.time_s;
+    v.step = m.step;
+    v.x = m.pose.position.x;
+    v.y = m.pose.position.y;
+    v.z = m.pose.position.z;
+    v.yaw = m.pose.yaw;
+    v.speed_kmh = m.speed_kmh;
+    v.speed_limit_kmh = m.speed_limit_kmh;
+    v.light_state = static_cast<int32_t>(m.light);
+    v.light_index = m.light_index;
+    v.light_distance_m = m.light_distance_m;
+    v.command = static_cast<int32_t>(m.command);
+    v.route_progress = m.route_progress;
+    v.route_progress_m = m.route_progress_m;
+    v.route_length_m = m.route_length_m;
+    v.distance_to_junction_m = m.distance_to_junction_m;
+    v.route_lateral_m = m.route_lateral_m;
+    v.lane_offset_m = m.lane_offset_m;
+    v.heading_error_rad = m.heading_error_rad;
+    v.on_lane = m.on_lane;
+    v.in_junction = m.in_junction;
+    v.yaw_rate = m.yaw_rate;
+    v.control = e2e::capi::to_c_control(m.control);
+    write_sized(v, out);
+  });
+}
+
+E2E_API e2e_status_t e2e_world_observation(const e2e_world_t* world, float* buf, size_t cap,
+                                           size_t* needed) {
+  return api_call("e2e_world_observation", [&] {
+    require_arg(world, "world");
+    if (needed) *needed = E2E_OBS_SIZE;
+    if (buf == nullptr) {
+      if (needed == nullptr) fail(ErrorCode::kInvalidArg, "both buf and needed are NULL");
+      return;
+    }
+    if (cap < E2E_OBS_SIZE) {
+      fail(ErrorCode::kBufferTooSmall,
+           "buf holds " + std::to_string(cap) + " floats, need " + std::to_string(E2E_OBS_SIZE));
+    }
+    e2e::capi::write_observation(world_with_episode(world).world, buf);
+  });
+}
+
+E2E_API e2e_status_t e2e_observation_bounds(float* low, float* high, size_t cap, size_t* needed) {
+  return api_call("e2e_observation_bounds", [&] {
+    if (needed) *needed = E2E_OBS_SIZE;
+    if (low == nullptr && high == nullptr) {
+      if (needed == nullptr) fail(ErrorCode::kInvalidArg, "low, high and needed are all NULL");
+      return;
+    }
+    require_arg(low, "low");
+    require_arg(high, "high");
+    if (cap < E2E_OBS_SIZE) {
+      fail(ErrorCode::kBufferTooSmall,
+           "buffers hold " + std::to_string(cap) + " floats, need " + std::to_string(E2E_OBS_SIZE));
+    }
+    const auto& b = e2e::capi::observation_bounds();
+    std::copy(b.low.begin(), b.low.end(), low);
+    std::copy(b.high.begin(), b.high.end(), high);
+  });
+}
+
+E2E_API const char* e2e_episode_status_name(int32_t status) {
+  if (status < E2E_EPISODE_RUNNING || status > E2E_EPISODE_TIME_LIMIT) return "unknown";
+  return e2e::world::episode_status_name(static_cast<e2e::world::EpisodeStatus>(status));
+}
+
+E2E_API e2e_status_t e2e_world_get_status(const e2e_world_t* world, e2e_world_status_t* out) {
+  return api_call("e2e_world_get_status", [&] {
+    const e2e_world& w = world_with_episode(world);
+    require_params(out, "out");
+    const auto status = w.world.status();
+    e2e_world_status_t v{};
+    v.struct_size = out->struct_size;
+    v.status = static_cast<int32_t>(status);
+    v.done = w.world.done();
+    v.truncated = status == e2e::world::EpisodeStatus::kTimeLimit;
+    v.terminated = v.done && !v.truncated;
+    v.reward = w.reward;
+    v.episode_return = w.episode_return;
+    v.time_limit_s = w.world.time_limit_s();
+    v.events = w.world.events().size();
+    write_sized(v, out);
+  });
+}
+
+E2E_API const char* e2e_infraction_name(int32_t kind) {
+  if (kind < 0 || kind >= E2E_INFRACTION_KINDS) return "unknown";
+  return e2e::world::infraction_name(static_cast<e2e::world::InfractionKind>(kind));
+}
+
+E2E_API const char* e2e_severity_name(int32_t severity) {
+  if (severity < E2E_SEVERITY_NONE || severity > E2E_SEVERITY_CATASTROPHIC) return "unknown";
+  return e2e::world::severity_name(static_cast<e2e::world::Severity>(severity));
+}
+
+E2E_API e2e_status_t e2e_world_get_counters(const e2e_world_t* world, e2e_world_counters_t* out) {
+  return api_call("e2e_world_get_counters", [&] {
+    const e2e_world& w = world_with_episode(world);
+    require_params(out, "out");
+    const e2e::world::InfractionCounters& c = w.world.counters();
+    e2e_world_counters_t v{};
+    v.struct_size = out->struct_size;
+    std::copy(c.by_kind.begin(), c.by_kind.end(), v.by_kind);
+    v.minor = c.failures.minor;
+    v.moderate = c.failures.moderate;
+    v.severe = c.failures.severe;
+    v.catastrophic = c.failures.catastrophic;
+    write_sized(v, out);
+  });
+}
+
+E2E_API e2e_status_t e2e_world_events(const e2e_world_t* world, size_t first,
+                                      e2e_infraction_event_t* buf, size_t cap, size_t* n_out) {
+  return api_call("e2e_world_events", [&] {
+    const e2e_world& w = world_with_episode(world);
+    const auto& events = w.world.events();
+    const size_t n = first < events.size() ? events.size() - first : 0;
+    if (n_out) *n_out = n;
+    if (buf == nullptr) {
+      if (n_out == nullptr) fail(ErrorCode::kInvalidArg, "both buf and n_out are NULL");
+      return;
+    }
+    for (size_t i = 0; i < std::min(n, cap); ++i) {
+      const e2e::world::InfractionEvent& e = events[first + i];
+      e2e_infraction_event_t v{};
+      v.kind = static_cast<int32_t>(e.kind);
+      v.severity = static_cast<int32_t>(e.severity);
+      v.time_s = e.time_s;
+      v.step = e.step;
+      v.x = e.x;
+      v.y = e.y;
+      v.ego_speed_kmh = e.ego_speed_kmh;
+      v.other = e.other;
+      v.collision = static_cast<int32_t>(e.collision);
+      v.impulse = e.impulse;
+      v.mark_type = static_cast<int32_t>(e.mark_type);
+      v.lane = e.lane;
+      buf[i] = v;
+    }
+    if (cap < n) {
+      fail(ErrorCode::kBufferTooSmall, "buf holds " + std::to_string(cap) + " events, there are " +
+                                           std::to_string(n) + " from index " +
+                                           std::to_string(first));
+    }
+  });
+}
+
+E2E_API e2e_status_t e2e_world_get_score(const e2e_world_t* world, e2e_world_score_t* out) {
+  return api_call("e2e_world_get_score", [&] {
+    const e2e_world& w = world_with_episode(world);
+    require_params(out, "out");
+    const bool completed = w.world.route_state().completed;
+    e2e_world_score_t v{};
+    v.struct_size = out->struct_size;
+    v.completed = completed;
+    v.route_completion = completed ? 1.0 : w.world.route_state().progress;
+    v.penalty = e2e::world::infraction_penalty(w.world.counters());
+    v.route_score = w.world.route_score();
+    write_sized(v, out);
+  });
+}
+
+E2E_API e2e_status_t e2e_world_state_hash(const e2e_world_t* world, uint64_t* out) {
+  return api_call("e2e_world_state_hash", [&] {
+    const e2e_world& w = world_with_episode(world);
+    require_arg(out, "out");
+    *out = w.world.state_hash();
+  });
+}
+
+E2E_API e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out) {
+  return api_call("e2e_seed_next", [&] {
+    require_arg(out, "out");
+    *out = e2e::map::SeededRandom(seed).next();
+  });
+}
+
+}  // extern "C"

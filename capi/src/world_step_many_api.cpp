@@ -1,0 +1,126 @@
+// e2e_world_step_many: n worlds stepped on native threads (OpenMP, its thread count from the call),
+// with optional auto-reset, writing observations, rewards and episode ends into caller arrays.
+#include <omp.h>
+
+#include <algorithm>
+#include <cstring>
+#include <mutex>
+#include <string>
+
+#include "capi/src/api_guard.hpp"
+#include "capi/src/world_handle.hpp"
+#include "capi/src/world_observation.hpp"
+#include "core/map/seeded_random.hpp"
+#include "e2e/e2e.h"
+
+using e2e::ErrorCode;
+using e2e::fail;
+using e2e::capi::api_call;
+using e2e::capi::require_arg;
+
+namespace {
+
+e2e_step_many_params_t default_step_many_params() {
+  e2e_step_many_params_t p{};
+  p.struct_size = sizeof(e2e_step_many_params_t);
+  p.threads = 0;
+  p.auto_reset = 0;
+  return p;
+}
+
+void step_one(e2e_world* handle, size_t i, const e2e_control_t* controls,
+              const e2e_step_many_params_t& p) {
+  e2e_world& w = e2e::capi::world_with_episode(handle);
+  if (controls) {
+    e2e::capi::step_world(w, controls[i]);
+  } else {
+    e2e::capi::step_world_expert(w);
+  }
+  const auto status = w.world.status();
+  const bool done = w.world.done();
+  const bool truncated = status == e2e::world::EpisodeStatus::kTimeLimit;
+  if (p.rewards) p.rewards[i] = w.reward;
+  if (p.terminated) p.terminated[i] = done && !truncated;
+  if (p.truncated) p.truncated[i] = truncated;
+  if (p.ended) p.ended[i] = done && p.auto_reset;
+  if (done && p.auto_reset) {
+    if (p.final_observations) {
+      e2e::capi::write_observation(w.world, p.final_observations + i * E2E_OBS_SIZE);
+    }
+    e2e_world_params_t next = w.params;
+    next.seed = e2e::map::SeededRandom(next.seed).next();
+    e2e::capi::reset_world(w, next);
+  }
+  if (p.observations) e2e::capi::write_observation(w.world, p.observations + i * E2E_OBS_SIZE);
+}
+
+// The first failure by world index, so that the message does not depend on thread timing.
+class FirstError {
+ public:
+  void record(size_t index, ErrorCode code, const std::string& message) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (index >= index_) return;
+    index_ = index;
+    code_ = code;
+    message_ = message;
+  }
+  void rethrow() const {
+    if (index_ == kNone) return;
+    fail(code_, "worlds[" + std::to_string(index_) + "]: " + message_);
+  }
+
+ private:
+  static constexpr size_t kNone = ~size_t{0};
+  std::mutex mutex_;
+  size_t index_ = kNone;
+  ErrorCode code_ = ErrorCode::kInternal;
+  std::string message_;
+};
+
+}  // namespace
+
+extern "C" {
+
+E2E_API e2e_status_t e2e_step_many_default_params(e2e_step_many_params_t* params) {
+  return api_call("e2e_step_many_default_params", [&] {
+    require_arg(params, "params");
+    *params = default_step_many_params();
+  });
+}
+
+E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_control_t* controls,
+                                         size_t n, const e2e_step_many_params_t* params) {
+  return api_call("e2e_world_step_many", [&] {
+    e2e_step_many_params_t p = default_step_many_params();
+    if (params) {
+      e2e::capi::require_params(params, "params");
+      std::memcpy(&p, params, params->struct_size);
+    }
+    if (n == 0) return;
+    require_arg(worlds, "worlds");
+    if (p.threads < 0) {
+      fail(ErrorCode::kInvalidArg,
+           "params.threads must be 0 (all cores) or positive, got " + std::to_string(p.threads));
+    }
+    const int cores = p.threads == 0 ? omp_get_num_procs() : p.threads;
+    const int threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(cores), n));
+    FirstError error;
+    const auto count = static_cast<long long>(n);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
+    for (long long k = 0; k < count; ++k) {
+      const auto i = static_cast<size_t>(k);
+      try {
+        step_one(worlds[i], i, controls, p);
+      } catch (const e2e::Error& e) {
+        error.record(i, e.code(), e.what());
+      } catch (const std::exception& e) {
+        error.record(i, ErrorCode::kInternal, std::string("internal error: ") + e.what());
+      } catch (...) {
+        error.record(i, ErrorCode::kInternal, "internal error (unknown exception)");
+      }
+    }
+    error.rethrow();
+  });
+}
+
+}  // extern "C"
