@@ -8,5 +8,6 @@
 #include "e2e/e2e_base.h"
 #include "e2e/e2e_map.h"
 #include "e2e/e2e_model.h"
+#include "e2e/e2e_world.h"
 
 #endif
