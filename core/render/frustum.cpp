@@ -1,0 +1,25 @@
+#include "core/render/frustum.hpp"
+
+namespace e2e::render {
+
+Frustum::Frustum(const Eigen::Matrix4d& m) {
+  // Clip space -w <= x, y, z <= w gives each plane as a sum or difference of matrix rows.
+  for (int axis = 0; axis < 3; ++axis) {
+    planes_[static_cast<std::size_t>(2 * axis)] = (m.row(3) + m.row(axis)).transpose();
+    planes_[static_cast<std::size_t>(2 * axis + 1)] = (m.row(3) - m.row(axis)).transpose();
+  }
+}
+
+bool Frustum::intersects(const Aabb& box) const {
+  if (box.empty()) return false;
+  for (const Eigen::Vector4d& p : planes_) {
+    // The box corner furthest along the plane's normal.
+    const double x = p.x() >= 0 ? box.max[0] : box.min[0];
+    const double y = p.y() >= 0 ? box.max[1] : box.min[1];
+    const double z = p.z() >= 0 ? box.max[2] : box.min[2];
+    if (p.x() * x + p.y() * y + p.z() * z + p.w() < 0) return false;
+  }
+  return true;
+}
+
+}  // namespace e2e::render

@@ -1,0 +1,53 @@
+#pragma once
+// The scene on the GPU: the tiled static mesh, the sign faces with their atlas, the car model
+// with a per-frame instance buffer, and the sky's noise texture. Draw calls assume the caller
+// bound the matching program and the frame's uniform blocks.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/render/frustum.hpp"
+#include "core/render/gl_objects.hpp"
+#include "core/render/scene_meshes.hpp"
+#include "core/world/world_snapshot.hpp"
+
+namespace e2e::render {
+
+class GpuScene {
+ public:
+  explicit GpuScene(const SceneMeshes& meshes);
+
+  // Replaces the vehicle instances; the vehicle with id `skip_id` is left out (-1: none). The
+  // buffer is orphaned, so frames still being drawn keep their copy.
+  void set_vehicles(const std::vector<world::VehicleSnapshot>& vehicles, int skip_id);
+
+  // Which part of each tile a draw takes.
+  enum class Part { kCasters, kStructures, kFlat };
+  // Picks the tiles the frustum meets, nearest first (so early depth rejects what lies behind);
+  // returns how many.
+  int cull_tiles(const Frustum& frustum, const Eigen::Vector3d& eye);
+  // One multi-draw of a part of the tiles last culled.
+  void draw_tiles(Part part);
+  void draw_signs() const;
+  void draw_vehicles() const;
+
+  void bind_textures() const;  // atlas and noise on their units
+
+  std::size_t static_triangles() const { return static_indices_ / 3; }
+  std::size_t tile_count() const { return tiles_.size(); }
+
+ private:
+  std::vector<TileRange> tiles_;
+  std::size_t static_indices_ = 0;
+  GlVertexArray static_vao_, sign_vao_, car_vao_;
+  GlBuffer static_vbo_, static_ibo_, sign_vbo_, sign_ibo_, car_vbo_, car_ibo_, instance_vbo_;
+  GLsizei sign_indices_ = 0, car_indices_ = 0, instances_ = 0;
+  GlTexture atlas_, noise_;
+  // Reused per draw, so drawing does not allocate.
+  std::vector<std::pair<double, std::size_t>> order_;  // culled tiles by distance
+  std::vector<GLsizei> counts_;
+  std::vector<const void*> offsets_;
+  std::vector<std::uint8_t> instance_bytes_;
+};
+
+}  // namespace e2e::render

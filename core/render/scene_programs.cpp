@@ -1,0 +1,32 @@
+#include "core/render/scene_programs.hpp"
+
+#include "core/render/scene_shaders.hpp"
+
+namespace e2e::render {
+
+namespace {
+
+const std::vector<std::pair<std::string, GLuint>> kBlocks = {{"Frame", kFrameBlock},
+                                                             {"Camera", kCameraBlock}};
+const std::vector<std::pair<std::string, GLint>> kSamplers = {
+    {"u_shadow", kShadowUnit}, {"u_atlas", kAtlasUnit}, {"u_noise", kNoiseUnit}};
+
+GlProgram scene(const char* name, SceneProgram p) {
+  return GlProgram(name, scene_vertex_source(p), scene_fragment_source(p), kBlocks, kSamplers);
+}
+
+}  // namespace
+
+ScenePrograms::ScenePrograms()
+    : structures(scene("structures", SceneProgram::kStructures)),
+      ground(scene("ground", SceneProgram::kGround)),
+      wet_ground(scene("wet ground", SceneProgram::kWetGround)),
+      vehicles(scene("vehicles", SceneProgram::kVehicles)),
+      signs(scene("signs", SceneProgram::kSigns)),
+      depth_statics("shadow (static)", depth_vertex_source(false), depth_fragment_source(), kBlocks,
+                    {}),
+      depth_vehicles("shadow (vehicles)", depth_vertex_source(true), depth_fragment_source(),
+                     kBlocks, {}),
+      sky("sky", sky_vertex_source(), sky_fragment_source(), kBlocks, kSamplers) {}
+
+}  // namespace e2e::render

@@ -1,0 +1,18 @@
+#pragma once
+// Every GLSL program of the renderer, compiled once per context.
+#include "core/render/gl_program.hpp"
+
+namespace e2e::render {
+
+struct ScenePrograms {
+  ScenePrograms();
+
+  GlProgram structures;                     // solids of the tiled static mesh
+  GlProgram ground, wet_ground;             // its flat layers, dry and wet
+  GlProgram vehicles;                       // instanced cars
+  GlProgram signs;                          // textured sign faces
+  GlProgram depth_statics, depth_vehicles;  // the shadow pass
+  GlProgram sky;
+};
+
+}  // namespace e2e::render
