@@ -23,9 +23,9 @@ double penalty(const RewardPenalties& p, world::Severity s) {
   return 0.0;
 }
 
-void require_running(const e2e_world& w, const char* what) {
+void require_running(const e2e_world& w) {
   if (w.world.done()) {
-    fail(ErrorCode::kBadState, std::string(what) + ": the episode is over (" +
+    fail(ErrorCode::kBadState, std::string("the episode is over (") +
                                    world::episode_status_name(w.world.status()) +
                                    "); call e2e_world_reset");
   }
@@ -92,13 +92,13 @@ void reset_world(e2e_world& w, const e2e_world_params_t& p) {
 }
 
 void step_world(e2e_world& w, const e2e_control_t& control) {
-  require_running(w, "e2e_world_step");
+  require_running(w);
   w.world.step(from_c_control(control));
   account_step(w);
 }
 
 agents::ExpertStep step_world_expert(e2e_world& w) {
-  require_running(w, "e2e_world_step_expert");
+  require_running(w);
   const agents::ExpertStep s = w.expert->step(w.world);
   account_step(w);
   return s;

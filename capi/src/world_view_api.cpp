@@ -103,7 +103,8 @@ E2E_API e2e_status_t e2e_world_draw_topdown(e2e_world_t* world, double pixels_pe
     if (width) *width = size.width;
     if (height) *height = size.height;
     if (buf == nullptr) {
-      if (needed == nullptr) fail(ErrorCode::kInvalidArg, "both buf and needed are NULL");
+      if (needed == nullptr && width == nullptr && height == nullptr)
+        fail(ErrorCode::kInvalidArg, "buf, needed, width and height are all NULL");
       return;
     }
     if (cap < bytes) {

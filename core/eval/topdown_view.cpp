@@ -51,8 +51,8 @@ TopdownView::TopdownView(const world::World& world, double pixels_per_m) : ppm_(
           "top-down view: pixels_per_m must be in (0, 20], got " + std::to_string(pixels_per_m));
   map::DrawOptions options;
   options.pixels_per_m = pixels_per_m;
-  options.show_lights = false;  // drawn per frame with their state
-  options.show_signs = true;
+  options.show_lights = false;               // drawn per frame with their state
+  options.show_signs = pixels_per_m >= 3.0;  // at smaller scales they hide the roads
   // The margin scales with the picture so that small views are not mostly border.
   options.margin_px = static_cast<int>(std::lround(std::max(4.0, 5.0 * pixels_per_m)));
   margin_ = options.margin_px;

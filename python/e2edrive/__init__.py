@@ -4,7 +4,18 @@ The engine lives in libe2edrive.so; this package is a thin ctypes layer over its
 from ._lib import load as _load
 from .errors import E2EError
 
-__all__ = ['E2EError', 'version']
+__all__ = ['E2EError', 'version', 'World', 'Env', 'VecEnv']
+
+# Imported on first use: Env and VecEnv need numpy, `import e2edrive` alone does not.
+_LAZY = {'World': ('.world', 'World'), 'Env': ('.env', 'Env'), 'VecEnv': ('.vec_env', 'VecEnv')}
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        import importlib
+        module, attr = _LAZY[name]
+        return getattr(importlib.import_module(module, __name__), attr)
+    raise AttributeError('module %r has no attribute %r' % (__name__, name))
 
 
 def version():

@@ -32,6 +32,8 @@ def declare(lib):
     _declare_map(lib)
     # ---- model (e2e_model.h) ----
     _declare_model(lib)
+    # ---- world (e2e_world.h) ----
+    _declare_world(lib)
 
 
 class MapInfo(C.Structure):
@@ -127,3 +129,147 @@ def _declare_map(lib):
 
 def _declare_model(lib):
     pass
+
+
+# ---- world (e2e_world.h) ----
+OBS_SIZE = 25  # E2E_OBS_SIZE
+INFRACTION_KIND_CAPACITY = 32  # E2E_INFRACTION_KIND_CAPACITY
+
+
+class WorldParams(C.Structure):
+    # typedef struct e2e_world_params {...} e2e_world_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('seed', C.c_uint64), ('town', C.c_char_p),
+                ('route', C.c_int32), ('random_route_length_m', C.c_double),
+                ('weather', C.c_char_p), ('vehicles', C.c_int32), ('recovery', C.c_int32),
+                ('noise', C.c_int32), ('noise_max_steer', C.c_double),
+                ('noise_max_throttle', C.c_double), ('noise_min_gap_s', C.c_double),
+                ('noise_max_gap_s', C.c_double), ('noise_min_burst_s', C.c_double),
+                ('noise_max_burst_s', C.c_double), ('time_limit_s', C.c_double),
+                ('stuck_after_s', C.c_double), ('end_on_collision', C.c_int32),
+                ('control_dt', C.c_double), ('physics_substeps', C.c_int32),
+                ('penalty_minor', C.c_double), ('penalty_moderate', C.c_double),
+                ('penalty_severe', C.c_double), ('penalty_catastrophic', C.c_double)]
+
+
+class Control(C.Structure):
+    # typedef struct e2e_control {...} e2e_control_t;
+    _fields_ = [('steer', C.c_double), ('throttle', C.c_double), ('brake', C.c_double),
+                ('reverse', C.c_int32), ('hand_brake', C.c_int32)]
+
+
+class Measurements(C.Structure):
+    # typedef struct e2e_measurements {...} e2e_measurements_t;
+    _fields_ = [('struct_size', C.c_uint32), ('time_s', C.c_double), ('step', C.c_uint64),
+                ('x', C.c_double), ('y', C.c_double), ('z', C.c_double), ('yaw', C.c_double),
+                ('speed_kmh', C.c_double), ('speed_limit_kmh', C.c_double),
+                ('light_state', C.c_int32), ('light_index', C.c_int32),
+                ('light_distance_m', C.c_double), ('command', C.c_int32),
+                ('route_progress', C.c_double), ('route_progress_m', C.c_double),
+                ('route_length_m', C.c_double), ('distance_to_junction_m', C.c_double),
+                ('route_lateral_m', C.c_double), ('lane_offset_m', C.c_double),
+                ('heading_error_rad', C.c_double), ('on_lane', C.c_int32),
+                ('in_junction', C.c_int32), ('yaw_rate', C.c_double), ('control', Control)]
+
+
+class WorldStatus(C.Structure):
+    # typedef struct e2e_world_status {...} e2e_world_status_t;
+    _fields_ = [('struct_size', C.c_uint32), ('status', C.c_int32), ('done', C.c_int32),
+                ('terminated', C.c_int32), ('truncated', C.c_int32), ('reward', C.c_double),
+                ('episode_return', C.c_double), ('time_limit_s', C.c_double),
+                ('events', C.c_uint64)]
+
+
+class WorldCounters(C.Structure):
+    # typedef struct e2e_world_counters {...} e2e_world_counters_t;
+    _fields_ = [('struct_size', C.c_uint32), ('by_kind', C.c_int32 * INFRACTION_KIND_CAPACITY),
+                ('minor', C.c_int32), ('moderate', C.c_int32), ('severe', C.c_int32),
+                ('catastrophic', C.c_int32)]
+
+
+class InfractionEvent(C.Structure):
+    # typedef struct e2e_infraction_event {...} e2e_infraction_event_t;
+    _fields_ = [('kind', C.c_int32), ('severity', C.c_int32), ('time_s', C.c_double),
+                ('step', C.c_uint64), ('x', C.c_double), ('y', C.c_double),
+                ('ego_speed_kmh', C.c_double), ('other', C.c_int32), ('collision', C.c_int32),
+                ('impulse', C.c_double), ('mark_type', C.c_int32), ('lane', C.c_int32)]
+
+
+class WorldScore(C.Structure):
+    # typedef struct e2e_world_score {...} e2e_world_score_t;
+    _fields_ = [('struct_size', C.c_uint32), ('completed', C.c_int32),
+                ('route_completion', C.c_double), ('penalty', C.c_double),
+                ('route_score', C.c_double)]
+
+
+class VehiclePose(C.Structure):
+    # typedef struct e2e_vehicle_pose {...} e2e_vehicle_pose_t;
+    _fields_ = [('id', C.c_int32), ('ego', C.c_int32), ('x', C.c_double), ('y', C.c_double),
+                ('z', C.c_double), ('yaw', C.c_double), ('length', C.c_double),
+                ('width', C.c_double), ('height', C.c_double), ('speed_mps', C.c_double),
+                ('braking', C.c_int32), ('r', C.c_uint8), ('g', C.c_uint8), ('b', C.c_uint8),
+                ('pad', C.c_uint8)]
+
+
+class Light(C.Structure):
+    # typedef struct e2e_light {...} e2e_light_t;
+    _fields_ = [('state', C.c_int32), ('x', C.c_double), ('y', C.c_double)]
+
+
+class StepManyParams(C.Structure):
+    # typedef struct e2e_step_many_params {...} e2e_step_many_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('threads', C.c_int32), ('auto_reset', C.c_int32),
+                ('observations', C.POINTER(C.c_float)),
+                ('final_observations', C.POINTER(C.c_float)),
+                ('rewards', C.POINTER(C.c_double)), ('terminated', C.POINTER(C.c_uint8)),
+                ('truncated', C.POINTER(C.c_uint8)), ('ended', C.POINTER(C.c_uint8))]
+
+
+def _declare_world(lib):
+    P, S, VP, F = C.POINTER, C.c_size_t, C.c_void_p, C.c_float
+    # e2e_status_t e2e_world_default_params(e2e_world_params_t* params);
+    _fn(lib, 'e2e_world_default_params', c_status, P(WorldParams))
+    # e2e_status_t e2e_world_create(e2e_world_t** out);
+    _fn(lib, 'e2e_world_create', c_status, P(VP))
+    # e2e_status_t e2e_world_destroy(e2e_world_t* world);
+    _fn(lib, 'e2e_world_destroy', c_status, VP)
+    # e2e_status_t e2e_world_reset(e2e_world_t* world, const e2e_world_params_t* params);
+    _fn(lib, 'e2e_world_reset', c_status, VP, P(WorldParams))
+    # e2e_status_t e2e_world_step(e2e_world_t* world, const e2e_control_t* control);
+    _fn(lib, 'e2e_world_step', c_status, VP, P(Control))
+    # e2e_status_t e2e_world_step_expert(e2e_world_t* world, e2e_control_t* expert_label_out, int32_t* noisy_out);
+    _fn(lib, 'e2e_world_step_expert', c_status, VP, P(Control), P(C.c_int32))
+    # e2e_status_t e2e_world_get_measurements(const e2e_world_t* world, e2e_measurements_t* out);
+    _fn(lib, 'e2e_world_get_measurements', c_status, VP, P(Measurements))
+    # e2e_status_t e2e_world_observation(const e2e_world_t* world, float* buf, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_world_observation', c_status, VP, P(F), S, P(S))
+    # e2e_status_t e2e_observation_bounds(float* low, float* high, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_observation_bounds', c_status, P(F), P(F), S, P(S))
+    # const char* e2e_episode_status_name(int32_t status);
+    _fn(lib, 'e2e_episode_status_name', C.c_char_p, C.c_int32)
+    # e2e_status_t e2e_world_get_status(const e2e_world_t* world, e2e_world_status_t* out);
+    _fn(lib, 'e2e_world_get_status', c_status, VP, P(WorldStatus))
+    # const char* e2e_infraction_name(int32_t kind);
+    _fn(lib, 'e2e_infraction_name', C.c_char_p, C.c_int32)
+    # const char* e2e_severity_name(int32_t severity);
+    _fn(lib, 'e2e_severity_name', C.c_char_p, C.c_int32)
+    # e2e_status_t e2e_world_get_counters(const e2e_world_t* world, e2e_world_counters_t* out);
+    _fn(lib, 'e2e_world_get_counters', c_status, VP, P(WorldCounters))
+    # e2e_status_t e2e_world_events(const e2e_world_t* world, size_t first, e2e_infraction_event_t* buf, size_t cap, size_t* n_out);
+    _fn(lib, 'e2e_world_events', c_status, VP, S, P(InfractionEvent), S, P(S))
+    # e2e_status_t e2e_world_get_score(const e2e_world_t* world, e2e_world_score_t* out);
+    _fn(lib, 'e2e_world_get_score', c_status, VP, P(WorldScore))
+    # e2e_status_t e2e_world_state_hash(const e2e_world_t* world, uint64_t* out);
+    _fn(lib, 'e2e_world_state_hash', c_status, VP, P(C.c_uint64))
+    # e2e_status_t e2e_world_vehicles(const e2e_world_t* world, e2e_vehicle_pose_t* buf, size_t cap, size_t* n_out);
+    _fn(lib, 'e2e_world_vehicles', c_status, VP, P(VehiclePose), S, P(S))
+    # e2e_status_t e2e_world_lights(const e2e_world_t* world, e2e_light_t* buf, size_t cap, size_t* n_out);
+    _fn(lib, 'e2e_world_lights', c_status, VP, P(Light), S, P(S))
+    # e2e_status_t e2e_world_draw_topdown(e2e_world_t* world, double pixels_per_m, uint8_t* buf, size_t cap, size_t* needed, int32_t* width, int32_t* height);
+    _fn(lib, 'e2e_world_draw_topdown', c_status, VP, C.c_double, P(C.c_uint8), S, P(S),
+        P(C.c_int32), P(C.c_int32))
+    # e2e_status_t e2e_step_many_default_params(e2e_step_many_params_t* params);
+    _fn(lib, 'e2e_step_many_default_params', c_status, P(StepManyParams))
+    # e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_control_t* controls, size_t n, const e2e_step_many_params_t* params);
+    _fn(lib, 'e2e_world_step_many', c_status, P(VP), VP, S, P(StepManyParams))
+    # e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out);
+    _fn(lib, 'e2e_seed_next', c_status, C.c_uint64, P(C.c_uint64))

@@ -134,8 +134,9 @@ E2E_API e2e_status_t e2e_world_get_measurements(const e2e_world_t* world, e2e_me
 #define E2E_OBS_IN_JUNCTION 18       /* 0 or 1 */
 #define E2E_OBS_YAW_RATE 19          /* rad/s */
 #define E2E_OBS_CONTROL 20           /* 3: applied steer, throttle, brake */
-#define E2E_OBS_LEAD_DISTANCE 23 /* nearest vehicle ahead in the ego's path, m / 50; 1 when none \
-                                  */
+#define E2E_OBS_LEAD_DISTANCE                                        \
+  23 /* nearest vehicle ahead in the ego's path, m / 50; 1 when none \
+      */
 #define E2E_OBS_LEAD_CLOSING \
   24 /* its closing speed (ego minus its speed along the heading), m/s / 10 */
 #define E2E_OBS_SIZE 25
@@ -272,8 +273,8 @@ E2E_API e2e_status_t e2e_world_lights(const e2e_world_t* world, e2e_light_t* buf
 
 /* A top-down RGB picture (north up) of the town, the route, every vehicle as an oriented box (the
  * ego blue) and each light as a coloured dot, pixels_per_m (e.g. 2) in (0, 20]. The picture is
- * *height x *width x 3 bytes, row-major; size query: buf NULL. The town's background is drawn once
- * per route and kept. */
+ * *height x *width x 3 bytes, row-major; size query: buf NULL (with needed, width or height). The
+ * town's background is drawn once per route and kept. */
 E2E_API e2e_status_t e2e_world_draw_topdown(e2e_world_t* world, double pixels_per_m, uint8_t* buf,
                                             size_t cap, size_t* needed, int32_t* width,
                                             int32_t* height);

@@ -1,0 +1,57 @@
+"""Gymnasium adapter: make_gymnasium_env(**kw) returns a real gymnasium.Env (with
+gymnasium.spaces.Box spaces) around e2edrive.Env, for tools that require one, such as
+gymnasium.utils.env_checker.check_env. Gymnasium is imported only here and only when asked for.
+
+Unlike Env, the adapter returns a copy of each observation: Gymnasium wrappers and checkers keep
+observations across steps, which a zero-copy buffer would overwrite."""
+import numpy as np
+
+from .env import Env
+
+_class = None
+
+
+def gymnasium_env_class():
+    """The gymnasium.Env subclass (built once; ImportError when Gymnasium is not installed)."""
+    global _class
+    if _class is not None:
+        return _class
+    import gymnasium
+    from gymnasium import spaces
+
+    class GymnasiumEnv(gymnasium.Env):
+        metadata = dict(Env.metadata)
+
+        def __init__(self, render_mode=None, **kwargs):
+            self._env = Env(render_mode=render_mode, **kwargs)
+            self.render_mode = render_mode
+            o, a = self._env.observation_space, self._env.action_space
+            self.observation_space = spaces.Box(o.low, o.high, dtype=np.float32)
+            self.action_space = spaces.Box(a.low, a.high, dtype=np.float32)
+
+        @property
+        def e2e_env(self):
+            return self._env
+
+        def reset(self, *, seed=None, options=None):
+            super().reset(seed=seed)
+            obs, info = self._env.reset(seed=seed, options=options)
+            return obs.copy(), info
+
+        def step(self, action):
+            obs, reward, terminated, truncated, info = self._env.step(action)
+            return obs.copy(), reward, terminated, truncated, info
+
+        def render(self):
+            return self._env.render().copy()
+
+        def close(self):
+            self._env.close()
+
+    _class = GymnasiumEnv
+    return _class
+
+
+def make_gymnasium_env(**kwargs):
+    """A gymnasium.Env over e2edrive.Env(**kwargs)."""
+    return gymnasium_env_class()(**kwargs)

@@ -1,0 +1,42 @@
+"""Box: the one space kind Env needs, with the part of gymnasium.spaces.Box's interface that agents
+use (shape, dtype, low, high, sample, contains, seed), so that e2edrive does not depend on
+Gymnasium. e2edrive.gym_compat turns these into real Gymnasium spaces when Gymnasium is there."""
+import numpy as np
+
+
+class Box:
+    """A box in R^n: low <= x <= high elementwise, with a fixed shape and dtype."""
+
+    def __init__(self, low, high, dtype=np.float32, seed=None):
+        self.dtype = np.dtype(dtype)
+        self.low = np.asarray(low, dtype=self.dtype).copy()
+        self.high = np.asarray(high, dtype=self.dtype).copy()
+        if self.low.shape != self.high.shape:
+            raise ValueError('low %s and high %s differ in shape' % (self.low.shape,
+                                                                      self.high.shape))
+        if not np.all(self.low <= self.high):
+            raise ValueError('low must not exceed high')
+        self.shape = self.low.shape
+        self._rng = np.random.default_rng(seed)
+
+    def seed(self, seed=None):
+        """Reseeds sample(); returns [seed] like Gymnasium."""
+        self._rng = np.random.default_rng(seed)
+        return [seed]
+
+    def sample(self):
+        """A uniform sample (the box is bounded)."""
+        return self._rng.uniform(self.low, self.high).astype(self.dtype)
+
+    def contains(self, x):
+        try:
+            a = np.asarray(x, dtype=self.dtype)
+        except (TypeError, ValueError):
+            return False
+        return a.shape == self.shape and bool(np.all(a >= self.low) and np.all(a <= self.high))
+
+    def __contains__(self, x):
+        return self.contains(x)
+
+    def __repr__(self):
+        return 'Box(%s, %s, %s, %s)' % (self.low.min(), self.high.max(), self.shape, self.dtype)
