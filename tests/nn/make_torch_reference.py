@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Writes the PyTorch reference fixtures the nn parity test (tests/nn/torch_parity_test.cpp)
-compares against: tests/data/nn/torch_reference_<model>.bin for the paper's CNN and CNN-LSTM.
+compares against: tests/data/nn/torch_reference_<model>.bin for the paper's CNN and CNN-LSTM;
+and two .npz files written by NumPy itself for the import test (tests/nn/npz_weights_test.cpp).
 
     /usr/bin/python3 tests/nn/make_torch_reference.py
 
@@ -202,9 +203,24 @@ def make(model, batch, steps):
                                                    os.path.getsize(path)))
 
 
+def make_numpy_npz():
+    """Weights of tests/nn/tiny_models.hpp's tiny_cnn as NumPy writes them: value i of each
+    array is (i % 17 - 8) / 64 (exact in float32), some arrays float64."""
+    shapes = [('conv1.weight', (4, 3, 3, 3)), ('conv1.bias', (4,)), ('conv2.weight', (6, 4, 3, 3)),
+              ('conv2.bias', (6,)), ('dense1.weight', (8, 67)), ('dense1.bias', (8,)),
+              ('dense2.weight', (3, 8)), ('dense2.bias', (3,))]
+    arrays = {}
+    for k, (name, shape) in enumerate(shapes):
+        a = ((np.arange(int(np.prod(shape))) % 17 - 8) / 64.0).reshape(shape)
+        arrays[name] = a if k % 2 else a.astype(np.float32)
+    np.savez(os.path.join(OUT, 'tiny_cnn_numpy.npz'), **arrays)
+    np.savez_compressed(os.path.join(OUT, 'tiny_cnn_compressed.npz'), **arrays)
+
+
 def main():
     torch.manual_seed(0)
     os.makedirs(OUT, exist_ok=True)
+    make_numpy_npz()
     make('cnn', 2, 1)
     make('cnn_lstm', 2, 5)
     return 0
