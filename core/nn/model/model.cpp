@@ -34,6 +34,7 @@ Model::Model(ModelSpec spec, const ModelOptions& options)
   initialize_parameters(params_, options_.seed);
   adam_.reset(params_.count());
   loss_weights_.assign(static_cast<std::size_t>(outputs()), 1.0f);
+  batch_rows_.assign(layers_.size(), 0);
 }
 
 Model::~Model() = default;
@@ -183,10 +184,9 @@ void Model::backward(const BatchView& in) {
   ctx.step = adam_.steps();
   ctx.features = in.features;
   ctx.feature_stride = spec_.features_per_step();
-  std::vector<int> rows_in(layers_.size());
   int rows = in.samples * spec_.sequence;
   for (std::size_t i = 0; i < layers_.size(); ++i) {
-    rows_in[i] = rows;
+    batch_rows_[i] = rows;
     rows = layers_[i]->output_rows(rows);
   }
   for (std::size_t i = layers_.size(); i-- > 0;) {
@@ -200,7 +200,7 @@ void Model::backward(const BatchView& in) {
     d.y = outputs_[i];
     d.dy = grads_[i];
     d.dx = needs_input_grad_[i] ? grads_[i - 1] : nullptr;
-    d.rows = rows_in[i];
+    d.rows = batch_rows_[i];
     l.backward(d, ctx);
   }
 }

@@ -97,6 +97,7 @@ class Model {
   int capacity_samples_ = 0;
   int capacity_threads_ = 0;
   std::vector<float*> outputs_, grads_;
+  std::vector<int> batch_rows_;  // input rows of each layer for the current batch
 };
 
 }  // namespace e2e::nn
