@@ -34,6 +34,8 @@ def declare(lib):
     _declare_model(lib)
     # ---- world (e2e_world.h) ----
     _declare_world(lib)
+    # ---- eval (e2e_eval.h) ----
+    _declare_eval(lib)
 
 
 class MapInfo(C.Structure):
@@ -273,3 +275,54 @@ def _declare_world(lib):
     _fn(lib, 'e2e_world_step_many', c_status, P(VP), VP, S, P(StepManyParams))
     # e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out);
     _fn(lib, 'e2e_seed_next', c_status, C.c_uint64, P(C.c_uint64))
+
+
+# ---- eval (e2e_eval.h) ----
+class EvalParams(C.Structure):
+    # typedef struct e2e_eval_params {...} e2e_eval_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('agent', C.c_char_p), ('town', C.c_char_p),
+                ('route', C.c_int32), ('random_route_length_m', C.c_double),
+                ('runs', C.c_int32), ('vehicles', C.c_int32), ('seed', C.c_uint64),
+                ('weathers', C.c_char_p), ('time_limit_s', C.c_double),
+                ('stuck_after_s', C.c_double), ('end_on_collision', C.c_int32),
+                ('video_path', C.c_char_p), ('video_pixels_per_m', C.c_double),
+                ('video_frame_every', C.c_int32), ('progress', PROGRESS_FN),
+                ('progress_user', C.c_void_p)]
+
+
+class EvalRunResult(C.Structure):
+    # typedef struct e2e_eval_run_result {...} e2e_eval_run_result_t;
+    _fields_ = [('struct_size', C.c_uint32), ('index', C.c_int32), ('seed', C.c_uint64),
+                ('weather', C.c_char * 32), ('status', C.c_int32), ('completed', C.c_int32),
+                ('route_completion', C.c_double), ('route_length_m', C.c_double),
+                ('penalty', C.c_double), ('driving_score', C.c_double),
+                ('duration_s', C.c_double), ('steps', C.c_uint64), ('minor', C.c_int32),
+                ('moderate', C.c_int32), ('severe', C.c_int32), ('catastrophic', C.c_int32),
+                ('infractions', C.c_int32 * INFRACTION_KIND_CAPACITY)]
+
+
+class EvalSummary(C.Structure):
+    # typedef struct e2e_eval_summary {...} e2e_eval_summary_t;
+    _fields_ = [('struct_size', C.c_uint32), ('runs', C.c_int32), ('completions', C.c_int32),
+                ('route_completion_mean', C.c_double), ('route_completion_std', C.c_double),
+                ('minor_mean', C.c_double), ('minor_std', C.c_double),
+                ('moderate_mean', C.c_double), ('moderate_std', C.c_double),
+                ('severe_mean', C.c_double), ('severe_std', C.c_double),
+                ('catastrophic_mean', C.c_double), ('catastrophic_std', C.c_double),
+                ('driving_score_mean', C.c_double),
+                ('infractions_per_run', C.c_double * INFRACTION_KIND_CAPACITY),
+                ('video_frames', C.c_int32)]
+
+
+def _declare_eval(lib):
+    P, VP = C.POINTER, C.c_void_p
+    # e2e_status_t e2e_eval_default_params(e2e_eval_params_t* params);
+    _fn(lib, 'e2e_eval_default_params', c_status, P(EvalParams))
+    # e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** out);
+    _fn(lib, 'e2e_eval_run', c_status, P(EvalParams), P(VP))
+    # e2e_status_t e2e_eval_destroy(e2e_eval_t* eval);
+    _fn(lib, 'e2e_eval_destroy', c_status, VP)
+    # e2e_status_t e2e_eval_get_summary(const e2e_eval_t* eval, e2e_eval_summary_t* out);
+    _fn(lib, 'e2e_eval_get_summary', c_status, VP, P(EvalSummary))
+    # e2e_status_t e2e_eval_get_run(const e2e_eval_t* eval, int32_t index, e2e_eval_run_result_t* out);
+    _fn(lib, 'e2e_eval_get_run', c_status, VP, C.c_int32, P(EvalRunResult))

@@ -1,0 +1,202 @@
+// e2e_eval_*: the route benchmark over the C ABI.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "capi/src/api_guard.hpp"
+#include "core/eval/route_benchmark.hpp"
+#include "core/eval/topdown_video.hpp"
+#include "e2e/e2e.h"
+
+using e2e::ErrorCode;
+using e2e::fail;
+using e2e::capi::api_call;
+using e2e::capi::require_arg;
+using e2e::capi::require_params;
+
+struct e2e_eval {
+  e2e::eval::BenchmarkResult result;
+  int video_frames = 0;
+};
+
+namespace {
+
+e2e_eval_params_t default_eval_params() {
+  const e2e::eval::BenchmarkConfig c;
+  const e2e::eval::TopdownVideoOptions v;
+  e2e_eval_params_t p{};
+  p.struct_size = sizeof(e2e_eval_params_t);
+  p.agent = "autopilot";
+  p.town = "town2";
+  p.route = E2E_ROUTE_DEFAULT;
+  p.random_route_length_m = c.random_route_length_m;
+  p.runs = c.runs;
+  p.vehicles = c.vehicles;
+  p.seed = c.seed;
+  p.weathers = nullptr;
+  p.time_limit_s = c.time_limit_s;
+  p.stuck_after_s = c.stuck_after_s;
+  p.end_on_collision = c.end_on_collision;
+  p.video_path = nullptr;
+  p.video_pixels_per_m = v.pixels_per_m;
+  p.video_frame_every = v.frame_every;
+  return p;
+}
+
+std::vector<std::string> split_weathers(const char* list) {
+  if (list == nullptr || *list == '\0') return e2e::eval::kPaperWeathers;
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    if (item.empty())
+      fail(ErrorCode::kInvalidArg,
+           "params.weathers has an empty name: '" + std::string(list) + "'");
+    out.push_back(item);
+  }
+  return out;
+}
+
+e2e::eval::BenchmarkConfig benchmark_config(const e2e_eval_params_t& p) {
+  require_arg(p.town, "params.town");
+  e2e::require(p.route == E2E_ROUTE_DEFAULT || p.route == E2E_ROUTE_RANDOM,
+               "params.route must be E2E_ROUTE_DEFAULT (0) or E2E_ROUTE_RANDOM (1), got " +
+                   std::to_string(p.route));
+  e2e::eval::BenchmarkConfig c;
+  c.town = p.town;
+  c.route = p.route == E2E_ROUTE_RANDOM ? e2e::world::RouteChoice::kRandom
+                                        : e2e::world::RouteChoice::kDefault;
+  c.random_route_length_m = p.random_route_length_m;
+  c.runs = p.runs;
+  c.vehicles = p.vehicles;
+  c.seed = p.seed;
+  c.weathers = split_weathers(p.weathers);
+  c.time_limit_s = p.time_limit_s;
+  c.stuck_after_s = p.stuck_after_s;
+  c.end_on_collision = p.end_on_collision != 0;
+  return c;
+}
+
+e2e::ProgressFn progress_of(const e2e_eval_params_t& p) {
+  if (p.progress == nullptr) return {};
+  return [fn = p.progress, user = p.progress_user](const e2e::Progress& pr) {
+    e2e_progress_t c{};
+    c.struct_size = sizeof(e2e_progress_t);
+    c.stage = pr.stage.c_str();
+    c.done = pr.done;
+    c.total = pr.total;
+    c.elapsed_s = pr.elapsed_s;
+    c.message = pr.message.c_str();
+    return fn(user, &c) == 0;
+  };
+}
+
+template <typename T>
+void write_sized(const T& value, T* out) {
+  std::memcpy(out, &value, std::min<std::size_t>(out->struct_size, sizeof(T)));
+}
+
+}  // namespace
+
+extern "C" {
+
+E2E_API e2e_status_t e2e_eval_default_params(e2e_eval_params_t* params) {
+  return api_call("e2e_eval_default_params", [&] {
+    require_arg(params, "params");
+    *params = default_eval_params();
+  });
+}
+
+E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** out) {
+  return api_call("e2e_eval_run", [&] {
+    require_params(params, "params");
+    require_arg(out, "out");
+    *out = nullptr;
+    e2e_eval_params_t p = default_eval_params();
+    std::memcpy(&p, params, params->struct_size);
+    require_arg(p.agent, "params.agent");
+    const e2e::eval::BenchmarkConfig config = benchmark_config(p);
+    auto agent = e2e::eval::make_agent(p.agent);
+    std::unique_ptr<e2e::eval::TopdownVideo> video;
+    if (p.video_path != nullptr) {
+      e2e::eval::TopdownVideoOptions v;
+      v.pixels_per_m = p.video_pixels_per_m;
+      v.frame_every = p.video_frame_every;
+      video = std::make_unique<e2e::eval::TopdownVideo>(p.video_path, v);
+    }
+    auto eval = std::make_unique<e2e_eval>();
+    eval->result = e2e::eval::run_route_benchmark(config, *agent, progress_of(p), video.get());
+    eval->video_frames = video ? video->frames() : 0;
+    *out = eval.release();
+  });
+}
+
+E2E_API e2e_status_t e2e_eval_destroy(e2e_eval_t* eval) {
+  return api_call("e2e_eval_destroy", [&] { delete eval; });
+}
+
+E2E_API e2e_status_t e2e_eval_get_summary(const e2e_eval_t* eval, e2e_eval_summary_t* out) {
+  return api_call("e2e_eval_get_summary", [&] {
+    require_arg(eval, "eval");
+    require_params(out, "out");
+    const e2e::eval::BenchmarkSummary& s = eval->result.summary;
+    e2e_eval_summary_t v{};
+    v.struct_size = out->struct_size;
+    v.runs = s.runs;
+    v.completions = s.completions;
+    v.route_completion_mean = s.route_completion.mean;
+    v.route_completion_std = s.route_completion.std;
+    v.minor_mean = s.minor.mean;
+    v.minor_std = s.minor.std;
+    v.moderate_mean = s.moderate.mean;
+    v.moderate_std = s.moderate.std;
+    v.severe_mean = s.severe.mean;
+    v.severe_std = s.severe.std;
+    v.catastrophic_mean = s.catastrophic.mean;
+    v.catastrophic_std = s.catastrophic.std;
+    v.driving_score_mean = s.driving_score_mean;
+    std::copy(s.infractions_per_run.begin(), s.infractions_per_run.end(), v.infractions_per_run);
+    v.video_frames = eval->video_frames;
+    write_sized(v, out);
+  });
+}
+
+E2E_API e2e_status_t e2e_eval_get_run(const e2e_eval_t* eval, int32_t index,
+                                      e2e_eval_run_result_t* out) {
+  return api_call("e2e_eval_get_run", [&] {
+    require_arg(eval, "eval");
+    require_params(out, "out");
+    const auto& runs = eval->result.runs;
+    if (index < 0 || static_cast<std::size_t>(index) >= runs.size()) {
+      fail(ErrorCode::kInvalidArg,
+           "index " + std::to_string(index) + " outside [0, " + std::to_string(runs.size()) + ")");
+    }
+    const e2e::eval::RunResult& r = runs[static_cast<std::size_t>(index)];
+    e2e_eval_run_result_t v{};
+    v.struct_size = out->struct_size;
+    v.index = r.index;
+    v.seed = r.seed;
+    std::snprintf(v.weather, sizeof v.weather, "%s", r.weather.c_str());
+    v.status = static_cast<int32_t>(r.status);
+    v.completed = r.completed;
+    v.route_completion = r.route_completion;
+    v.route_length_m = r.route_length_m;
+    v.penalty = r.penalty;
+    v.driving_score = r.driving_score;
+    v.duration_s = r.duration_s;
+    v.steps = r.steps;
+    v.minor = r.failures.minor;
+    v.moderate = r.failures.moderate;
+    v.severe = r.failures.severe;
+    v.catastrophic = r.failures.catastrophic;
+    std::copy(r.infractions.begin(), r.infractions.end(), v.infractions);
+    write_sized(v, out);
+  });
+}
+
+}  // extern "C"
