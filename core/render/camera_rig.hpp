@@ -26,7 +26,8 @@ struct CameraSpec {
   double yaw_deg = 0.0, pitch_deg = 0.0, roll_deg = 0.0;  // mount rotation
   double fov_deg = 90.0;                                  // horizontal
   int width = 300, height = 180;
-  double near_m = 0.25, far_m = 250.0;  // depth range; beyond far_m nothing is drawn
+  // Depth range. The last quarter before far_m fades into the haze; beyond it nothing is drawn.
+  double near_m = 0.25, far_m = 160.0;
 };
 
 // The paper's rig: left, centre and right cameras 2.0 m forward, 1.4 m up, 1 m apart, looking

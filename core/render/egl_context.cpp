@@ -291,7 +291,10 @@ EglContext::EglContext(const EglOptions& options) {
     const GLubyte* s = glGetString(name);
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
   };
-  description_ = what + ": " + str(GL_RENDERER) + ", OpenGL " + str(GL_VERSION);
+  const std::string renderer = str(GL_RENDERER);
+  description_ = what + ": " + renderer + ", OpenGL " + str(GL_VERSION);
+  software_ = renderer.find("llvmpipe") != std::string::npos ||
+              renderer.find("softpipe") != std::string::npos;
 }
 
 EglContext::~EglContext() {

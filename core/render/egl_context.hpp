@@ -37,6 +37,8 @@ class EglContext {
   // What was chosen, e.g. "EGL device 0 (EGL_MESA_device_software): llvmpipe (LLVM 15.0.6, 256
   // bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6".
   const std::string& description() const { return description_; }
+  // A CPU rasteriser (Mesa's llvmpipe or softpipe): readbacks synchronise with its threads.
+  bool software() const { return software_; }
 
   // Binds the context to the calling thread for its lifetime, then restores the previous binding.
   class Current {
@@ -58,6 +60,7 @@ class EglContext {
   void* display_ = nullptr;  // EGLDisplay
   void* context_ = nullptr;  // EGLContext
   std::string description_;
+  bool software_ = false;
 };
 
 }  // namespace e2e::render

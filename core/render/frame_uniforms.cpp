@@ -56,14 +56,14 @@ void pack_light_states(const std::vector<world::LightState>& lights, FrameBlock&
 }
 
 CameraBlock make_camera_block(const Eigen::Matrix4d& view_projection,
-                              const Eigen::Vector3d& position) {
+                              const Eigen::Vector3d& position, double far_m) {
   CameraBlock b;
   set_matrix(b.view_proj, view_projection);
   set_matrix(b.inv_view_proj, view_projection.inverse());
   b.cam_pos[0] = static_cast<float>(position.x());
   b.cam_pos[1] = static_cast<float>(position.y());
   b.cam_pos[2] = static_cast<float>(position.z());
-  b.cam_pos[3] = 1.0f;
+  b.cam_pos[3] = static_cast<float>(far_m);
   return b;
 }
 

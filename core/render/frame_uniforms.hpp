@@ -39,6 +39,6 @@ FrameBlock make_frame_block(const WeatherLook& look, const Eigen::Matrix4d& shad
 void pack_light_states(const std::vector<world::LightState>& lights, FrameBlock& block);
 
 CameraBlock make_camera_block(const Eigen::Matrix4d& view_projection,
-                              const Eigen::Vector3d& position);
+                              const Eigen::Vector3d& position, double far_m);
 
 }  // namespace e2e::render

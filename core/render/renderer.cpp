@@ -7,9 +7,9 @@
 #include <utility>
 
 #include "core/base/error.hpp"
+#include "core/render/frame_ring.hpp"
 #include "core/render/frame_uniforms.hpp"
 #include "core/render/gpu_scene.hpp"
-#include "core/render/readback_ring.hpp"
 #include "core/render/render_target.hpp"
 #include "core/render/scene_meshes.hpp"
 #include "core/render/scene_programs.hpp"
@@ -57,11 +57,10 @@ void copy_rgba_to_rgb(const std::uint8_t* rgba, std::size_t row_bytes, const Vie
 // GL state that must be created and destroyed with the context current.
 struct GlState {
   GlState(const SceneMeshes& meshes, const RendererOptions& options, int target_width,
-          int target_height)
+          int target_height, bool software)
       : scene(meshes),
-        target(target_width, target_height),
         shadow(std::max(1, options.shadow_map_size), options.shadow_extent_m),
-        ring(Renderer::kMaxFramesInFlight, target_width, target_height),
+        ring(Renderer::kMaxFramesInFlight, target_width, target_height, software),
         uniforms(make_buffer()),
         empty_vao(make_vertex_array()) {
     GLint align = 256;
@@ -74,9 +73,8 @@ struct GlState {
 
   ScenePrograms programs;
   GpuScene scene;
-  RenderTarget target;
   ShadowMap shadow;
-  ReadbackRing ring;
+  FrameRing ring;
   GlBuffer uniforms;
   GlVertexArray empty_vao;  // the sky's grid has no attributes
   std::size_t camera_stride = 0, frame_bytes = 0;
@@ -105,7 +103,7 @@ struct Renderer::Impl {
     look = weather_look(world::weather_by_name(world::kDefaultWeather));
     const SceneMeshes meshes = build_scene_meshes(network, scene, options.tile_size_m);
     EglContext::Current current(context);
-    gl.emplace(meshes, options, width, height);
+    gl.emplace(meshes, options, width, height, context.software());
   }
 
   ~Impl() {
@@ -133,10 +131,11 @@ struct Renderer::Impl {
     g.staging.assign(g.frame_bytes + slots * g.camera_stride, 0);
     std::memcpy(g.staging.data(), &frame, sizeof frame);
     for (std::size_t i = 0; i < views.size(); ++i) {
-      const CameraBlock cb = make_camera_block(views[i].view_projection(), views[i].position);
+      const CameraBlock cb =
+          make_camera_block(views[i].view_projection(), views[i].position, views[i].far_m);
       std::memcpy(g.staging.data() + g.frame_bytes + i * g.camera_stride, &cb, sizeof cb);
     }
-    const CameraBlock sun = make_camera_block(light, focus);
+    const CameraBlock sun = make_camera_block(light, focus, 1e6);
     std::memcpy(g.staging.data() + g.frame_bytes + views.size() * g.camera_stride, &sun,
                 sizeof sun);
     glBindBuffer(GL_UNIFORM_BUFFER, g.uniforms.get());
@@ -252,18 +251,15 @@ std::size_t Renderer::image_bytes(std::size_t camera) const {
 
 void Renderer::begin_frame(const world::WorldSnapshot& snapshot) {
   Impl& m = *impl_;
-  if (m.gl->ring.pending() >= kMaxFramesInFlight) {
-    fail(ErrorCode::kBadState, "renderer: " + std::to_string(kMaxFramesInFlight) +
-                                   " frames are begun and not finished; call finish_frame");
-  }
   const world::VehicleSnapshot& ego = find_vehicle(snapshot, -1);
   std::vector<CameraView> views;
   views.reserve(m.options.cameras.size());
   for (const CameraSpec& c : m.options.cameras) views.push_back(place_camera(c, ego.pose));
   EglContext::Current current(m.context);
+  const RenderTarget& target = m.gl->ring.next_target();
   m.gl->scene.set_vehicles(snapshot.vehicles, ego.id);
-  m.draw(views, m.viewports, snapshot, ego, m.gl->target);
-  m.gl->ring.read();
+  m.draw(views, m.viewports, snapshot, ego, target);
+  m.gl->ring.submit();
 }
 
 void Renderer::finish_frame(std::span<const std::span<std::uint8_t>> images) {
@@ -315,6 +311,7 @@ void Renderer::render_view(const CameraSpec& camera, const world::WorldSnapshot&
   const Viewport vp{0, camera.width, camera.height};
   m.draw({place_camera(camera, carrier.pose)}, {vp}, snapshot, carrier, *g.view_target);
   g.staging.resize(static_cast<std::size_t>(camera.width) * camera.height * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.view_target->framebuffer());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, camera.width, camera.height, GL_RGBA, GL_UNSIGNED_BYTE, g.staging.data());
   copy_rgba_to_rgb(g.staging.data(), static_cast<std::size_t>(camera.width) * 4, vp, image.data());

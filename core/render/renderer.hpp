@@ -44,8 +44,8 @@ struct RendererOptions {
   std::vector<CameraSpec> cameras = paper_camera_rig();
   // Sun shadows: a square map of this many texels over this many metres around the ego; size 0
   // turns shadows off.
-  int shadow_map_size = 1024;
-  double shadow_extent_m = 90.0;
+  int shadow_map_size = 512;
+  double shadow_extent_m = 72.0;
   // Static geometry is culled per square tile of this size.
   float tile_size_m = 48.0f;
   EglOptions egl;

@@ -19,8 +19,8 @@ void add_surfaces(const map::RoadNetwork& network, const world::StaticScene& sce
                   TiledMeshBuilder& out);
 // Lane marks as the map gives them and stop lines at the lights (lane_mark_mesh_builder.cpp).
 void add_lane_marks(const map::RoadNetwork& network, TiledMeshBuilder& out);
-// Buildings with facades, posts, poles with lamp arms, light housings with their lamps and sign
-// plates (structure_mesh_builder.cpp).
+// Buildings with facades, posts, poles with lamp arms, light housings with their lamps, sign
+// plates and street trees (structure_mesh_builder.cpp).
 void add_structures(const map::RoadNetwork& network, const world::StaticScene& scene,
                     TiledMeshBuilder& out);
 

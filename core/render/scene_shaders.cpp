@@ -21,8 +21,14 @@ layout(std140) uniform Frame {
 layout(std140) uniform Camera {
   mat4 view_proj;
   mat4 inv_view_proj;
-  vec4 cam_pos;
+  vec4 cam_pos;  // w: the far plane distance
 };
+// Exposure, then a soft shoulder so that sunlit concrete stays grey rather than clipping to white,
+// then gamma 2 (sqrt), the cheap inverse of the c * c the vertex colours went in with.
+vec3 to_display(vec3 c) {
+  c *= ambient_ground.w;
+  return sqrt(c * (1.0 + 0.25 * c) / (1.0 + c));
+}
 const int S_MATTE = 0, S_ROAD = 1, S_MARK = 2, S_SIDEWALK = 3, S_BRICK = 4, S_PLASTER = 5,
           S_GLASS_FACADE = 6, S_ROOF = 7, S_LAMP = 8, S_PAINT = 9, S_CAR_GLASS = 10,
           S_CAR_LIGHT = 11;
@@ -93,7 +99,7 @@ void main() {
   vec3 to_eye = cam_pos.xyz - world;
   float dist = length(to_eye);
   vec3 v = to_eye / dist;
-  v_ambient = mix(mix(ambient_ground.rgb, ambient_sky.rgb, 0.5 + 0.5 * n.z), vec3(5.0), emit);
+  v_ambient = mix(mix(ambient_ground.rgb, ambient_sky.rgb, 0.5 + 0.5 * n.z), vec3(2.5), emit);
   v_sun = sun_color.rgb * max(dot(n, sun_dir.xyz), 0.0) * (1.0 - emit);
 #ifdef GLOSSY
   vec3 r = reflect(-v, n);
@@ -106,7 +112,8 @@ void main() {
   v_albedo = albedo;
   v_shadow = (shadow_matrix * vec4(world, 1.0)).xyz - vec3(0.0, 0.0, 0.0015);
   v_uv = a_uv;
-  v_fog = exp(-dist * ambient_sky.w);
+  // Haze, and a fade into it over the last quarter of the view distance so that nothing pops in.
+  v_fog = exp(-dist * ambient_sky.w) * clamp(4.0 - 4.0 * dist / cam_pos.w, 0.0, 1.0);
   v_surface = surface;
   gl_Position = view_proj * vec4(world, 1.0);
 }
@@ -167,8 +174,7 @@ void main() {
 #ifdef GLOSSY
   color = mix(color, v_mirror.rgb, v_mirror.a * gloss);
 #endif
-  color = mix(fog_color.rgb, color, v_fog) * ambient_ground.w;
-  frag = vec4(sqrt(clamp(color, 0.0, 1.0)), 1.0);
+  frag = vec4(to_display(mix(fog_color.rgb, color, v_fog)), 1.0);
 }
 )";
 
@@ -210,7 +216,8 @@ void main() {
   float sun = max(dot(dir, sun_dir.xyz), 0.0);
   sky += sun_color.rgb * 0.06 * pow(sun, 6.0) * (1.0 - cloudiness);
   vec3 cloud = mix(vec3(1.0), vec3(0.55), cloudiness) * (ambient_sky.rgb + 0.35 * sun_color.rgb);
-  float haze = up < 0.0 ? 1.0 : exp(-up * 14.0) * 0.7;
+  // Pure fog colour at the horizon, where distant streets fade into it.
+  float haze = exp(-max(up, 0.0) * 14.0);
   v_dir = dir;
   v_clear = mix(sky, fog_color.rgb, haze);
   v_cloud = mix(cloud, fog_color.rgb, haze);
@@ -245,7 +252,7 @@ void main() {
   disc *= disc;
   disc *= disc;
   sky += sun_color.rgb * 2.0 * disc * (1.0 - cover) * (1.0 - cloudiness);
-  frag = vec4(sqrt(clamp(sky * ambient_ground.w, 0.0, 1.0)), 1.0);
+  frag = vec4(to_display(sky), 1.0);
 }
 )";
 

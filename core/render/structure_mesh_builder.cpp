@@ -2,9 +2,11 @@
 // the fragment shader), boxes, posts and poles (street lamps get an arm over the road), and the
 // three lamps of every traffic-light head, which the shader lights from the frame's light states.
 #include <cmath>
+#include <numbers>
 
 #include "core/map/seeded_random.hpp"
 #include "core/render/scene_mesh_parts.hpp"
+#include "core/render/tree_placement.hpp"
 
 namespace e2e::render {
 
@@ -12,9 +14,9 @@ namespace {
 
 constexpr int kPostSides = 6;
 constexpr float kLampArmM = 1.6f;
-constexpr float kLampDiscRadiusM = 0.13f;
+constexpr float kLampDiscRadiusM = 0.16f;
 constexpr float kLampSpacingM = 0.32f;
-const Rgb8 kLampColors[3] = {{255, 45, 30}, {255, 185, 35}, {40, 255, 120}};  // top to bottom
+const Rgb8 kLampColors[3] = {{255, 22, 12}, {255, 180, 25}, {30, 255, 70}};  // top to bottom
 
 Surface facade_surface(world::Material m) {
   switch (m) {
@@ -132,6 +134,44 @@ void add_lamps(const world::LightHead& head, const world::Box& housing, TiledMes
   out.add(m, Layer::kDetail);
 }
 
+// A trunk and a crown of two eight-sided rings (a rounded spindle), smooth-shaded.
+void add_tree(const Tree& t, TiledMeshBuilder& out) {
+  static constexpr Rgb8 kGreens[4] = {{62, 96, 42}, {74, 110, 48}, {52, 84, 40}, {86, 112, 52}};
+  MeshData m;
+  const float x = static_cast<float>(t.x), y = static_cast<float>(t.y);
+  add_prism(m, x, y, 0.0f, static_cast<float>(t.trunk_height + 0.5), 0.16f, 5, {88, 70, 52},
+            Surface::kMatte);
+  const Rgb8 green = kGreens[t.shade & 3];
+  const float r = static_cast<float>(t.crown_radius);
+  const float z0 = static_cast<float>(t.trunk_height);
+  const float h = static_cast<float>(t.crown_height);
+  // Rings: (height share, radius share) from bottom to top.
+  constexpr float kRings[2][2] = {{0.30f, 1.0f}, {0.72f, 0.78f}};
+  constexpr int kSides = 8;
+  const float step = 2.0f * std::numbers::pi_v<float> / kSides;
+  const std::uint32_t bottom = m.add(make_vertex({x, y, z0}, {0, 0, -1}, green, Surface::kMatte));
+  const std::uint32_t top = m.add(make_vertex({x, y, z0 + h}, {0, 0, 1}, green, Surface::kMatte));
+  std::uint32_t ring[2][kSides];
+  for (int k = 0; k < 2; ++k) {
+    for (int i = 0; i < kSides; ++i) {
+      const float a = step * static_cast<float>(i);
+      const float c = std::cos(a), s = std::sin(a);
+      const float nz = k == 0 ? -0.2f : 0.45f;
+      ring[k][i] = m.add(
+          make_vertex({x + r * kRings[k][1] * c, y + r * kRings[k][1] * s, z0 + h * kRings[k][0]},
+                      {c, s, nz}, green, Surface::kMatte));
+    }
+  }
+  for (int i = 0; i < kSides; ++i) {
+    const int j = (i + 1) % kSides;
+    m.triangle(bottom, ring[0][j], ring[0][i]);
+    m.triangle(ring[0][i], ring[0][j], ring[1][j]);
+    m.triangle(ring[0][i], ring[1][j], ring[1][i]);
+    m.triangle(ring[1][i], ring[1][j], top);
+  }
+  out.add(m, Layer::kCaster);
+}
+
 }  // namespace
 
 void add_structures(const map::RoadNetwork& network, const world::StaticScene& scene,
@@ -145,6 +185,7 @@ void add_structures(const map::RoadNetwork& network, const world::StaticScene& s
   }
   for (const world::Box& b : scene.boxes) add_box_solid(b, out);
   for (const world::Cylinder& c : scene.cylinders) add_pole(network, c, out);
+  for (const Tree& t : place_trees(network, scene)) add_tree(t, out);
   for (const world::LightHead& head : scene.light_heads) {
     if (head.housing >= 0 && static_cast<std::size_t>(head.housing) < scene.boxes.size()) {
       add_lamps(head, scene.boxes[static_cast<std::size_t>(head.housing)], out);

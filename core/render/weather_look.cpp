@@ -48,7 +48,7 @@ WeatherLook weather_look(const world::WeatherPreset& preset) {
   if (name.ends_with("Noon")) {
     prefix = name.substr(0, name.size() - 4);
     w.sun_direction = direction(58, 125);
-    w.sun_color = {2.7f, 2.6f, 2.35f};
+    w.sun_color = {2.35f, 2.25f, 2.05f};
     w.ambient_sky = {0.40f, 0.48f, 0.62f};
     w.ambient_ground = {0.16f, 0.15f, 0.13f};
     w.sky_zenith = {0.16f, 0.33f, 0.72f};
@@ -83,7 +83,7 @@ WeatherLook weather_look(const world::WeatherPreset& preset) {
   w.wetness = m.wet;
   // Rain is haze: the street ahead fades into the fog colour within a hundred metres.
   w.fog_density += 0.016f * m.rain;
-  w.exposure = 1.0f + 0.25f * m.clouds;
+  w.exposure = 1.35f * (1.0f + 0.25f * m.clouds);
   return w;
 }
 

@@ -26,7 +26,7 @@ struct WeatherLook {
   float shadow_strength = 1.0f;  // 0: no sun shadows (the shadow pass is skipped), 1: full
   float wetness = 0.0f;          // 0 dry .. 1 soaked: darker road, sky reflections
   float cloudiness = 0.0f;       // 0 clear sky .. 1 overcast
-  float exposure = 1.0f;         // multiplies the final linear colour
+  float exposure = 1.35f;        // multiplies the final linear colour before tone mapping
 };
 
 WeatherLook weather_look(const world::WeatherPreset& preset);
