@@ -1,0 +1,65 @@
+// Predicting, training and evaluating on caller buffers.
+#include <string>
+
+#include "capi/src/model_handle.hpp"
+#include "e2e/e2e.h"
+
+using e2e::capi::api_call;
+using e2e::capi::batch_view;
+using e2e::capi::model_of;
+using e2e::capi::require_arg;
+
+extern "C" {
+
+E2E_API e2e_status_t e2e_model_predict(e2e_model_t* model, size_t samples, const uint8_t* images,
+                                       size_t image_bytes, const float* features,
+                                       size_t feature_count, float* out, size_t out_count,
+                                       size_t* out_needed) {
+  return api_call("e2e_model_predict", [&] {
+    e2e::nn::Model& m = model_of(model);
+    const size_t need = samples * static_cast<size_t>(m.outputs());
+    if (out_needed) *out_needed = need;
+    if (out == nullptr) {
+      if (out_needed == nullptr)
+        e2e::fail(e2e::ErrorCode::kInvalidArg, "both out and out_needed are NULL");
+      return;
+    }
+    m.predict(batch_view(samples, images, image_bytes, features, feature_count), out, out_count);
+  });
+}
+
+E2E_API e2e_status_t e2e_model_train_step(e2e_model_t* model, size_t samples, const uint8_t* images,
+                                          size_t image_bytes, const float* features,
+                                          size_t feature_count, const float* targets,
+                                          size_t target_count, float* loss) {
+  return api_call("e2e_model_train_step", [&] {
+    e2e::nn::Model& m = model_of(model);
+    const double l = m.train_step(batch_view(samples, images, image_bytes, features, feature_count),
+                                  targets, target_count);
+    if (loss) *loss = static_cast<float>(l);
+  });
+}
+
+E2E_API e2e_status_t e2e_model_evaluate_loss(e2e_model_t* model, size_t samples,
+                                             const uint8_t* images, size_t image_bytes,
+                                             const float* features, size_t feature_count,
+                                             const float* targets, size_t target_count,
+                                             float* loss) {
+  return api_call("e2e_model_evaluate_loss", [&] {
+    e2e::nn::Model& m = model_of(model);
+    require_arg(loss, "loss");
+    *loss = static_cast<float>(m.evaluate_loss(
+        batch_view(samples, images, image_bytes, features, feature_count), targets, target_count));
+  });
+}
+
+E2E_API e2e_status_t e2e_model_set_loss_weights(e2e_model_t* model, const float* weights,
+                                                size_t count) {
+  return api_call("e2e_model_set_loss_weights", [&] {
+    e2e::nn::Model& m = model_of(model);
+    require_arg(weights, "weights");
+    m.set_loss_weights(weights, count);
+  });
+}
+
+}  // extern "C"
