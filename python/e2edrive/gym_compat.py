@@ -55,3 +55,14 @@ def gymnasium_env_class():
 def make_gymnasium_env(**kwargs):
     """A gymnasium.Env over e2edrive.Env(**kwargs)."""
     return gymnasium_env_class()(**kwargs)
+
+
+ENV_ID = 'e2edrive/Drive-v0'
+
+
+def register():
+    """Registers ENV_ID with Gymnasium, so that gymnasium.make(ENV_ID, town=..., ...) works."""
+    import gymnasium
+    if ENV_ID not in gymnasium.registry:
+        gymnasium.register(id=ENV_ID, entry_point=make_gymnasium_env)
+    return ENV_ID
