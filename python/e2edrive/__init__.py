@@ -8,6 +8,7 @@ __all__ = ['E2EError', 'version', 'World', 'Env', 'VecEnv']
 
 # Imported on first use: Env and VecEnv need numpy, `import e2edrive` alone does not.
 _LAZY = {'World': ('.world', 'World'), 'Env': ('.env', 'Env'), 'VecEnv': ('.vec_env', 'VecEnv')}
+_LAZY['Model'] = ('.model', 'Model')
 
 
 def __getattr__(name):

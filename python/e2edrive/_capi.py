@@ -129,8 +129,55 @@ def _declare_map(lib):
     _fn(lib, 'e2e_route_follower_update', c_status, VP, D, D, D, P(RouteState))
 
 
+class ModelParams(C.Structure):
+    # typedef struct e2e_model_params {...} e2e_model_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('threads', C.c_uint32), ('seed', C.c_uint64),
+                ('learning_rate', C.c_double), ('beta1', C.c_double), ('beta2', C.c_double),
+                ('epsilon', C.c_double), ('clip_norm', C.c_double)]
+
+
+class ModelInfo(C.Structure):
+    # typedef struct e2e_model_info {...} e2e_model_info_t;
+    _fields_ = [('struct_size', C.c_uint32), ('sequence_length', C.c_uint32),
+                ('image_height', C.c_uint32), ('image_width', C.c_uint32),
+                ('image_channels', C.c_uint32), ('features_per_step', C.c_uint32),
+                ('outputs', C.c_uint32), ('threads', C.c_uint32),
+                ('parameter_count', C.c_uint64), ('optimizer_steps', C.c_uint64)]
+
+
 def _declare_model(lib):
-    pass
+    P, S, VP, F = C.POINTER, C.c_size_t, C.c_void_p, C.c_float
+    U8, CS = C.POINTER(C.c_uint8), C.c_char_p
+    # e2e_status_t e2e_model_default_params(e2e_model_params_t* params);
+    _fn(lib, 'e2e_model_default_params', c_status, P(ModelParams))
+    # e2e_status_t e2e_model_create(const char* spec, const e2e_model_params_t* params, e2e_model_t** out);
+    _fn(lib, 'e2e_model_create', c_status, CS, P(ModelParams), P(VP))
+    # e2e_status_t e2e_model_load(const char* path, const e2e_model_params_t* params, e2e_model_t** out);
+    _fn(lib, 'e2e_model_load', c_status, CS, P(ModelParams), P(VP))
+    # e2e_status_t e2e_model_destroy(e2e_model_t* model);
+    _fn(lib, 'e2e_model_destroy', c_status, VP)
+    # e2e_status_t e2e_model_save(const e2e_model_t* model, const char* path);
+    _fn(lib, 'e2e_model_save', c_status, VP, CS)
+    # e2e_status_t e2e_model_load_weights(e2e_model_t* model, const char* path);
+    _fn(lib, 'e2e_model_load_weights', c_status, VP, CS)
+    # e2e_status_t e2e_model_export_npz(const e2e_model_t* model, const char* path);
+    _fn(lib, 'e2e_model_export_npz', c_status, VP, CS)
+    # e2e_status_t e2e_model_import_npz(e2e_model_t* model, const char* path);
+    _fn(lib, 'e2e_model_import_npz', c_status, VP, CS)
+    # e2e_status_t e2e_model_get_info(const e2e_model_t* model, e2e_model_info_t* out);
+    _fn(lib, 'e2e_model_get_info', c_status, VP, P(ModelInfo))
+    # e2e_status_t e2e_model_spec(const e2e_model_t* model, char* buf, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_model_spec', c_status, VP, CS, S, P(S))
+    # e2e_status_t e2e_model_input_sizes(const e2e_model_t* model, size_t samples, size_t* image_bytes, size_t* feature_count, size_t* output_count);
+    _fn(lib, 'e2e_model_input_sizes', c_status, VP, S, P(S), P(S), P(S))
+    # e2e_status_t e2e_model_predict(e2e_model_t* model, size_t samples, const uint8_t* images, size_t image_bytes, const float* features, size_t feature_count, float* out, size_t out_count, size_t* out_needed);
+    _fn(lib, 'e2e_model_predict', c_status, VP, S, U8, S, P(F), S, P(F), S, P(S))
+    # e2e_status_t e2e_model_train_step(e2e_model_t* model, size_t samples, const uint8_t* images, size_t image_bytes, const float* features, size_t feature_count, const float* targets, size_t target_count, float* loss);
+    _fn(lib, 'e2e_model_train_step', c_status, VP, S, U8, S, P(F), S, P(F), S, P(F))
+    # e2e_status_t e2e_model_evaluate_loss(e2e_model_t* model, size_t samples, const uint8_t* images, size_t image_bytes, const float* features, size_t feature_count, const float* targets, size_t target_count, float* loss);
+    _fn(lib, 'e2e_model_evaluate_loss', c_status, VP, S, U8, S, P(F), S, P(F), S, P(F))
+    # e2e_status_t e2e_model_set_loss_weights(e2e_model_t* model, const float* weights, size_t count);
+    _fn(lib, 'e2e_model_set_loss_weights', c_status, VP, P(F), S)
 
 
 # ---- world (e2e_world.h) ----
