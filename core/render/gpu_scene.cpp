@@ -174,9 +174,10 @@ int GpuScene::cull_tiles(const Frustum& frustum, const Eigen::Vector3d& eye) {
   return static_cast<int>(order_.size());
 }
 
-void GpuScene::draw_tiles(Part part) {
+std::size_t GpuScene::draw_tiles(Part part) {
   counts_.clear();
   offsets_.clear();
+  std::size_t indices = 0;
   for (const auto& [d, i] : order_) {
     const TileRange& t = tiles_[i];
     const std::uint32_t first = part == Part::kFlat ? t.first + t.solids : t.first;
@@ -184,13 +185,15 @@ void GpuScene::draw_tiles(Part part) {
                                 : part == Part::kStructures ? t.solids
                                                             : t.total - t.solids;
     if (count == 0) continue;
+    indices += count;
     counts_.push_back(static_cast<GLsizei>(count));
     offsets_.push_back(reinterpret_cast<const void*>(std::size_t{first} * sizeof(std::uint32_t)));
   }
-  if (counts_.empty()) return;
+  if (counts_.empty()) return 0;
   glBindVertexArray(static_vao_.get());
   glMultiDrawElements(GL_TRIANGLES, counts_.data(), GL_UNSIGNED_INT, offsets_.data(),
                       static_cast<GLsizei>(counts_.size()));
+  return indices / 3;
 }
 
 void GpuScene::draw_signs() const {
@@ -199,10 +202,11 @@ void GpuScene::draw_signs() const {
   glDrawElements(GL_TRIANGLES, sign_indices_, GL_UNSIGNED_INT, nullptr);
 }
 
-void GpuScene::draw_vehicles() const {
-  if (instances_ == 0) return;
+std::size_t GpuScene::draw_vehicles() const {
+  if (instances_ == 0) return 0;
   glBindVertexArray(car_vao_.get());
   glDrawElementsInstanced(GL_TRIANGLES, car_indices_, GL_UNSIGNED_INT, nullptr, instances_);
+  return static_cast<std::size_t>(car_indices_) / 3 * static_cast<std::size_t>(instances_);
 }
 
 void GpuScene::bind_textures() const {

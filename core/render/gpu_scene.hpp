@@ -26,10 +26,11 @@ class GpuScene {
   // Picks the tiles the frustum meets, nearest first (so early depth rejects what lies behind);
   // returns how many.
   int cull_tiles(const Frustum& frustum, const Eigen::Vector3d& eye);
-  // One multi-draw of a part of the tiles last culled.
-  void draw_tiles(Part part);
+  // One multi-draw of a part of the tiles last culled; returns the triangles drawn.
+  std::size_t draw_tiles(Part part);
   void draw_signs() const;
-  void draw_vehicles() const;
+  // Returns the triangles drawn.
+  std::size_t draw_vehicles() const;
 
   void bind_textures() const;  // atlas and noise on their units
 

@@ -55,7 +55,6 @@ void add_prism(MeshData& mesh, float x, float y, float z0, float height, float r
                Rgb8 rgb, Surface surface) {
   const float step = 2.0f * std::numbers::pi_v<float> / static_cast<float>(sides);
   const float z1 = z0 + height;
-  const std::uint32_t top_center = mesh.add(make_vertex({x, y, z1}, {0, 0, 1}, rgb, surface));
   for (int i = 0; i < sides; ++i) {
     const float a0 = step * static_cast<float>(i), a1 = step * static_cast<float>(i + 1);
     const Vec3f p0{x + radius * std::cos(a0), y + radius * std::sin(a0), z0};
@@ -71,9 +70,6 @@ void add_prism(MeshData& mesh, float x, float y, float z0, float height, float r
         mesh.add(make_vertex({p1.x, p1.y, z1}, {std::cos(a1), std::sin(a1), 0}, rgb, surface));
     mesh.triangle(b0, b1, t1);
     mesh.triangle(b0, t1, t0);
-    const std::uint32_t c0 = mesh.add(make_vertex({p0.x, p0.y, z1}, {0, 0, 1}, rgb, surface));
-    const std::uint32_t c1 = mesh.add(make_vertex({p1.x, p1.y, z1}, {0, 0, 1}, rgb, surface));
-    mesh.triangle(top_center, c0, c1);
   }
 }
 

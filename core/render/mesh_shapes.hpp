@@ -19,7 +19,8 @@ void add_quad(MeshData& mesh, Vec3f a, Vec3f b, Vec3f c, Vec3f d, Rgb8 rgb, Surf
 void add_box(MeshData& mesh, Vec3f center, float yaw, Vec3f half, Rgb8 rgb, Surface surface,
              bool bottom = true);
 
-// A vertical prism approximating a cylinder, with a top cap.
+// The sides of a vertical prism approximating a cylinder. No cap: posts end under housings and
+// plates or above the cameras.
 void add_prism(MeshData& mesh, float x, float y, float z0, float height, float radius, int sides,
                Rgb8 rgb, Surface surface);
 

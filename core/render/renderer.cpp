@@ -157,6 +157,7 @@ struct Renderer::Impl {
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
     stats.tiles_drawn = 0;
+    stats.triangles_drawn = 0;
 
     if (shadows) {
       g.shadow.bind_for_writing();
@@ -168,9 +169,9 @@ struct Renderer::Impl {
       bind_camera(views.size());
       glUseProgram(g.programs.depth_statics.get());
       stats.tiles_drawn += g.scene.cull_tiles(Frustum(light), focus);
-      g.scene.draw_tiles(GpuScene::Part::kCasters);
+      stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kCasters);
       glUseProgram(g.programs.depth_vehicles.get());
-      g.scene.draw_vehicles();
+      stats.triangles_drawn += g.scene.draw_vehicles();
       glDisable(GL_POLYGON_OFFSET_FILL);
     }
 
@@ -192,13 +193,13 @@ struct Renderer::Impl {
           g.scene.cull_tiles(Frustum(views[i].view_projection()), views[i].position);
       // Solids before the flat layers: they hide much of the street behind them.
       glUseProgram(g.programs.structures.get());
-      g.scene.draw_tiles(GpuScene::Part::kStructures);
+      stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kStructures);
       glUseProgram(g.programs.vehicles.get());
-      g.scene.draw_vehicles();
+      stats.triangles_drawn += g.scene.draw_vehicles();
       glUseProgram(g.programs.signs.get());
       g.scene.draw_signs();
       glUseProgram(look.wetness > 0 ? g.programs.wet_ground.get() : g.programs.ground.get());
-      g.scene.draw_tiles(GpuScene::Part::kFlat);
+      stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kFlat);
       // The sky last, only where nothing was drawn.
       glDepthFunc(GL_LEQUAL);
       glDepthMask(GL_FALSE);

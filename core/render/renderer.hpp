@@ -47,14 +47,16 @@ struct RendererOptions {
   int shadow_map_size = 512;
   double shadow_extent_m = 72.0;
   // Static geometry is culled per square tile of this size.
-  float tile_size_m = 48.0f;
+  float tile_size_m = 32.0f;
   EglOptions egl;
 };
 
 struct RenderStats {
   std::size_t static_triangles = 0;  // of the whole town
   std::size_t tiles = 0;
-  int tiles_drawn = 0;  // in the last frame, over all cameras and the shadow pass
+  // In the last frame, over all cameras and the shadow pass:
+  int tiles_drawn = 0;
+  std::size_t triangles_drawn = 0;
 };
 
 class Renderer {

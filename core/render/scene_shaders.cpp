@@ -104,10 +104,23 @@ void main() {
 #ifdef GLOSSY
   vec3 r = reflect(-v, n);
   vec3 mirrored = mix(sky_horizon.rgb, sky_zenith.rgb, clamp(r.z, 0.0, 1.0));
-  mirrored += sun_color.rgb * pow(max(dot(r, sun_dir.xyz), 0.0), 200.0);
+#ifndef FACADES
+  // The sun's glint on wet roads and car bodies: (r.sun)^256 by squaring.
+  float glint = max(dot(r, sun_dir.xyz), 0.0);
+  glint *= glint;
+  glint *= glint;
+  glint *= glint;
+  glint *= glint;
+  glint *= glint;
+  glint *= glint;
+  glint *= glint;
+  glint *= glint;
+  mirrored += sun_color.rgb * glint;
+#endif
   // Schlick's Fresnel: mirrors show most at grazing angles, as wet streets do.
-  float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
-  v_mirror = vec4(mirrored, gloss * fresnel);
+  float facing = 1.0 - max(dot(n, v), 0.0);
+  float f2 = facing * facing;
+  v_mirror = vec4(mirrored, gloss * (0.04 + 0.96 * f2 * f2 * facing));
 #endif
   v_albedo = albedo;
   v_shadow = (shadow_matrix * vec4(world, 1.0)).xyz - vec3(0.0, 0.0, 0.0015);

@@ -12,7 +12,7 @@ namespace e2e::render {
 
 namespace {
 
-constexpr int kPostSides = 6;
+constexpr int kPostSides = 5;
 constexpr float kLampArmM = 1.6f;
 constexpr float kLampDiscRadiusM = 0.16f;
 constexpr float kLampSpacingM = 0.32f;
@@ -134,7 +134,7 @@ void add_lamps(const world::LightHead& head, const world::Box& housing, TiledMes
   out.add(m, Layer::kDetail);
 }
 
-// A trunk and a crown of two eight-sided rings (a rounded spindle), smooth-shaded.
+// A trunk and a crown of two six-sided rings (a rounded spindle), smooth-shaded.
 void add_tree(const Tree& t, TiledMeshBuilder& out) {
   static constexpr Rgb8 kGreens[4] = {{62, 96, 42}, {74, 110, 48}, {52, 84, 40}, {86, 112, 52}};
   MeshData m;
@@ -147,7 +147,7 @@ void add_tree(const Tree& t, TiledMeshBuilder& out) {
   const float h = static_cast<float>(t.crown_height);
   // Rings: (height share, radius share) from bottom to top.
   constexpr float kRings[2][2] = {{0.30f, 1.0f}, {0.72f, 0.78f}};
-  constexpr int kSides = 8;
+  constexpr int kSides = 6;
   const float step = 2.0f * std::numbers::pi_v<float> / kSides;
   const std::uint32_t bottom = m.add(make_vertex({x, y, z0}, {0, 0, -1}, green, Surface::kMatte));
   const std::uint32_t top = m.add(make_vertex({x, y, z0 + h}, {0, 0, 1}, green, Surface::kMatte));

@@ -60,14 +60,13 @@ void add_lane_surface(const map::Lane& lane, const world::Extrusion& e, TiledMes
     prev_r = r;
   }
   if (sidewalk && e.height > 0) {
-    // The curb on the road side (left border) and the outer edge (right border), and the ends.
+    // The curb on the road side (left border) and the ends. The outer edge faces away from every
+    // street, so it is left out.
     const Rgb8 curb = lighter(rgb, 22);
     const float z0 = static_cast<float>(e.base_z);
     for (std::size_t i = 1; i < keep.size(); ++i) {
-      const map::LanePoint& a = lane.samples[keep[i - 1]];
-      const map::LanePoint& b = lane.samples[keep[i]];
-      wall(m, b.left, a.left, z0, z, curb, Surface::kMatte);
-      wall(m, a.right, b.right, z0, z, rgb, Surface::kMatte);
+      wall(m, lane.samples[keep[i]].left, lane.samples[keep[i - 1]].left, z0, z, curb,
+           Surface::kMatte);
     }
     const map::LanePoint& first = lane.samples[keep.front()];
     const map::LanePoint& last = lane.samples[keep.back()];
