@@ -5,6 +5,7 @@ holds only the JSON."""
 import json
 import os
 
+from ..atomic import write_text_atomic
 from ..evaluate import evaluate
 from ..world import PAPER_WEATHERS
 from .progress_bar import ProgressBar
@@ -87,9 +88,7 @@ def run(args):
     finally:
         bar.finish()
     if args.out:
-        os.makedirs(args.out, exist_ok=True)
-        with open(os.path.join(args.out, 'evaluation.json'), 'w') as f:
-            json.dump(result, f, indent=1)
+        write_text_atomic(os.path.join(args.out, 'evaluation.json'), json.dumps(result, indent=1))
     if args.json:
         print(json.dumps(result))
     else:

@@ -1,0 +1,19 @@
+"""write_text_atomic: readers see the old file or the whole new one (temporary name in the same
+folder, flushed, then renamed), so an interrupted run leaves nothing half-written."""
+import os
+
+
+def write_text_atomic(path, text):
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    tmp = '%s.tmp.%d' % (path, os.getpid())
+    try:
+        with open(tmp, 'w') as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
