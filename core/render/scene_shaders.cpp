@@ -249,9 +249,10 @@ uniform sampler2D u_noise;
 out vec4 frag;
 void main() {
   float cloudiness = sky_zenith.w;
-  float cover = smoothstep(0.62 - 0.5 * cloudiness, 0.92 - 0.35 * cloudiness,
-                           texture(u_noise, v_clouds.xy).r) * v_clouds.z;
-  vec3 sky = mix(v_clear, v_cloud, cover);
+  float noise = texture(u_noise, v_clouds.xy).r;
+  float cover = smoothstep(0.6 - 0.35 * cloudiness, 0.85 - 0.25 * cloudiness, noise) * v_clouds.z;
+  // Thicker cloud is darker underneath.
+  vec3 sky = mix(v_clear, v_cloud * (1.25 - 0.5 * noise), cover);
   // The sun's disc, sun^1024 by squaring.
   float disc = max(dot(v_dir, sun_dir.xyz), 0.0);
   disc *= disc;

@@ -47,7 +47,9 @@ WeatherLook weather_look(const world::WeatherPreset& preset) {
   std::string_view prefix;
   if (name.ends_with("Noon")) {
     prefix = name.substr(0, name.size() - 4);
-    w.sun_direction = direction(58, 125);
+    // From the south (y is north); along a map axis, so that the shadow map's texels line up with
+    // the edges of grid-aligned streets and cars and their shadows do not come out stair-stepped.
+    w.sun_direction = direction(58, 270);
     w.sun_color = {2.35f, 2.25f, 2.05f};
     w.ambient_sky = {0.40f, 0.48f, 0.62f};
     w.ambient_ground = {0.16f, 0.15f, 0.13f};
@@ -57,7 +59,7 @@ WeatherLook weather_look(const world::WeatherPreset& preset) {
     w.fog_density = 0.0022f;
   } else if (name.ends_with("Sunset")) {
     prefix = name.substr(0, name.size() - 6);
-    w.sun_direction = direction(9, 255);
+    w.sun_direction = direction(9, 180);  // from the west
     w.sun_color = {2.6f, 1.45f, 0.70f};
     w.ambient_sky = {0.30f, 0.30f, 0.42f};
     w.ambient_ground = {0.16f, 0.11f, 0.08f};
