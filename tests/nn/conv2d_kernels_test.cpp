@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/nn/kernels/cpu_isa.hpp"
+#include "core/nn/kernels/gemm.hpp"
 #include "tests/nn/gradient_check.hpp"
 #include "tests/nn/isa_scope.hpp"
 
@@ -25,20 +26,29 @@ struct ConvRun {
   explicit ConvRun(const ConvGeometry& geo)
       : g(geo),
         w_kc(static_cast<std::size_t>(geo.patch()) * geo.out_c_stride()),
-        w_ck(static_cast<std::size_t>(geo.out_c) * geo.patch_stride()),
+        w_ck(conv_backward_weights_floats(geo)),
         scratch(conv_scratch_floats(geo)) {}
 
-  std::vector<T> forward(const std::vector<T>& x, const std::vector<T>& w, const std::vector<T>& b,
-                         bool relu) {
+  // The kernels may read kGemmPad values past an image.
+  static std::vector<T> padded(const std::vector<T>& x) {
+    std::vector<T> p(x);
+    p.resize(x.size() + kGemmPad, T(0));
+    return p;
+  }
+
+  std::vector<T> forward(const std::vector<T>& x_in, const std::vector<T>& w,
+                         const std::vector<T>& b, bool relu) {
+    const std::vector<T> x = padded(x_in);
     conv_pack_forward_weights(g, w.data(), w_kc.data());
     std::vector<T> y(g.out_size());
     conv2d_forward(g, x.data(), w_kc.data(), b.data(), relu, y.data(), 0, g.out_h());
     return y;
   }
   // Gradients for dy; dw comes back unpadded.
-  void backward(const std::vector<T>& x, const std::vector<T>& w, std::vector<T> dy,
+  void backward(const std::vector<T>& x_in, const std::vector<T>& w, std::vector<T> dy,
                 std::vector<T>& dx, std::vector<T>& dw, std::vector<T>& db,
                 const std::vector<T>* relu_y = nullptr) {
+    const std::vector<T> x = padded(x_in);
     conv_pack_backward_weights(g, w.data(), w_ck.data());
     std::vector<T> dw_pad(static_cast<std::size_t>(g.out_c) * g.patch_stride());
     db.assign(g.out_c, T(0));
@@ -56,7 +66,10 @@ struct ConvRun {
 TEST(Conv2dKernels, BackwardMatchesCentralDifferences) {
   for (const ConvGeometry geo :
        {ConvGeometry{7, 9, 3, 4, 3, 2, 2, 1}, ConvGeometry{6, 6, 5, 18, 3, 3, 1, 1},
-        ConvGeometry{9, 11, 2, 3, 5, 5, 2, 2}}) {
+        ConvGeometry{9, 11, 2, 3, 5, 5, 2, 2}, ConvGeometry{7, 8, 12, 5, 3, 3, 2, 2},
+        ConvGeometry{5, 6, 20, 17, 2, 2, 1, 1}}) {
+    // Short kernel rows have their patches unrolled, long ones (36, 40 floats) read in place.
+    ASSERT_EQ(conv_patches_in_place(geo), geo.kernel_w * geo.in_c >= 32);
     ConvRun<double> run(geo);
     std::vector<double> x = random_vector(geo.in_size(), 1);
     std::vector<double> w = random_vector(static_cast<std::size_t>(geo.out_c) * geo.patch(), 2);

@@ -87,6 +87,36 @@ TEST(Gemm, EveryPathMatchesNaiveFloat) {
   }
 }
 
+// Rows of C that overlap in memory (the col2im use) receive every row's product in turn.
+TEST(Gemm, AccumulatingRowsInOrderAddsOverlappingRows) {
+  for (Isa isa : {Isa::kPortable, Isa::kAvx2, Isa::kAvx512}) {
+    if (!cpu_supports(isa)) continue;
+    IsaScope scope(isa);
+    for (int n : {5, 20, 40, 51}) {
+      const int m = 11, k = 7, ldc = 3, ldb = round_up_to_pad(n);
+      std::mt19937 rng(static_cast<unsigned>(n));
+      std::uniform_real_distribution<float> u(-1, 1);
+      std::vector<float> a(m * k), b(k * ldb), c(m * ldc + n);
+      for (auto& v : a) v = u(rng);
+      for (auto& v : b) v = u(rng);
+      for (auto& v : c) v = u(rng);
+      std::vector<double> want(c.begin(), c.end());
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j < n; ++j) {
+          double s = 0;
+          for (int p = 0; p < k; ++p) s += double(a[i * k + p]) * double(b[p * ldb + j]);
+          want[i * ldc + j] += s;
+        }
+      GemmArgs<float> g;
+      g.m = m, g.n = n, g.k = k, g.a = a.data(), g.lda = k, g.b = b.data(), g.ldb = ldb;
+      g.c = c.data(), g.ldc = ldc, g.accumulate_rows_in_order = true;
+      gemm(g);
+      for (std::size_t i = 0; i < c.size(); ++i)
+        ASSERT_NEAR(c[i], want[i], 1e-4) << isa_name(isa) << " n " << n << " at " << i;
+    }
+  }
+}
+
 TEST(Gemm, DoubleMatchesNaive) {
   std::mt19937 rng(8);
   for (const Case& cs : cases()) {

@@ -8,8 +8,11 @@
 namespace e2e::nn {
 namespace {
 
-constexpr int kChunkBytes = 128 * 1024;
+constexpr int kChunkBytes = 256 * 1024;
 constexpr int kRowMultiple = 8;  // the AVX-512 tile height; the other tiles divide it
+// Kernel rows at least this long (kw x in_c floats) are read in place by the weight-gradient
+// GEMM; shorter ones (the first layer's 5 x 3) make too narrow a product and are unrolled.
+constexpr int kInPlaceRun = 32;
 
 // Unrolls the patches of output pixels [p0, p1) into rows of `ld` floats.
 template <typename T>
@@ -28,24 +31,6 @@ void im2col(const ConvGeometry& g, const T* x, int p0, int p1, T* rows, std::ptr
   }
 }
 
-// Adds patch-row gradients back onto the image they were unrolled from.
-template <typename T>
-void col2im_add(const ConvGeometry& g, const T* rows, std::ptrdiff_t ld, int p0, int p1, T* dx) {
-  const int ow = g.out_w();
-  const int run = g.kernel_w * g.in_c;
-  for (int p = p0; p < p1; ++p) {
-    const int oy = p / ow, ox = p % ow;
-    const T* src = rows + (p - p0) * ld;
-    for (int kh = 0; kh < g.kernel_h; ++kh) {
-      T* dst = dx + (static_cast<std::size_t>(oy * g.stride_h + kh) * g.in_w +
-                     static_cast<std::size_t>(ox) * g.stride_w) *
-                        g.in_c;
-      const T* s = src + kh * run;
-      for (int e = 0; e < run; ++e) dst[e] += s[e];
-    }
-  }
-}
-
 }  // namespace
 
 int ConvGeometry::patch_stride() const {
@@ -55,15 +40,27 @@ int ConvGeometry::out_c_stride() const {
   return round_up_to_pad(out_c);
 }
 
+bool conv_patches_in_place(const ConvGeometry& g) {
+  return g.kernel_w * g.in_c >= kInPlaceRun;
+}
+
 int conv_chunk_rows(const ConvGeometry& g) {
   const int by_size = kChunkBytes / (g.patch_stride() * static_cast<int>(sizeof(float)));
   const int rows = std::max(kRowMultiple, by_size / kRowMultiple * kRowMultiple);
   return std::min(rows, (g.pixels() + kRowMultiple - 1) / kRowMultiple * kRowMultiple);
 }
 
+std::size_t conv_patch_rows_floats(const ConvGeometry& g) {
+  if (conv_patches_in_place(g)) return 0;
+  return static_cast<std::size_t>(conv_chunk_rows(g)) * g.patch_stride();
+}
+
 std::size_t conv_scratch_floats(const ConvGeometry& g) {
-  const std::size_t chunk = static_cast<std::size_t>(conv_chunk_rows(g));
-  return chunk * g.patch_stride() + chunk * g.out_c;
+  return conv_patch_rows_floats(g) + static_cast<std::size_t>(g.pixels()) * g.out_c;
+}
+
+std::size_t conv_backward_weights_floats(const ConvGeometry& g) {
+  return static_cast<std::size_t>(g.out_c) * g.patch_stride() + kGemmPad;
 }
 
 template <typename T>
@@ -105,46 +102,68 @@ void conv2d_forward(const ConvGeometry& g, const T* x, const T* w_kc, const T* b
 template <typename T>
 void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw, T* db, T* dx,
                      const T* w_ck, T* scratch) {
-  const int chunk = conv_chunk_rows(g), pixels = g.pixels(), oc = g.out_c;
-  const std::ptrdiff_t ld = g.patch_stride();
-  T* rows = scratch;
-  T* dy_t = scratch + static_cast<std::size_t>(chunk) * ld;
-  if (dx != nullptr) std::fill(dx, dx + g.in_size(), T(0));
-  for (int c0 = 0; c0 < pixels; c0 += chunk) {
-    const int c1 = std::min(pixels, c0 + chunk), n = c1 - c0;
-    T* dy_chunk = dy + static_cast<std::size_t>(c0) * oc;
-    const std::size_t count = static_cast<std::size_t>(n) * oc;
-    if (y != nullptr) {
-      const T* y_chunk = y + static_cast<std::size_t>(c0) * oc;
-      for (std::size_t i = 0; i < count; ++i) {
-        const T v = dy_chunk[i];
-        dy_chunk[i] = y_chunk[i] > T(0) ? v : T(0);
-      }
+  const int pixels = g.pixels(), oc = g.out_c, ow = g.out_w(), oh = g.out_h();
+  const int run = g.kernel_w * g.in_c;
+  const std::ptrdiff_t ks = g.patch_stride();
+  const std::ptrdiff_t in_row = static_cast<std::ptrdiff_t>(g.in_w) * g.in_c;
+  const std::ptrdiff_t pixel_step = static_cast<std::ptrdiff_t>(g.stride_w) * g.in_c;
+  const std::size_t count = static_cast<std::size_t>(pixels) * oc;
+  if (y != nullptr) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const T v = dy[i];
+      dy[i] = y[i] > T(0) ? v : T(0);
     }
-    for (int p = 0; p < n; ++p)
-      for (int o = 0; o < oc; ++o) db[o] += dy_chunk[static_cast<std::size_t>(p) * oc + o];
-    im2col(g, x, c0, c1, rows, ld);
-    // dw[o][k] += sum_p dy[p][o] * rows[p][k]: A is dy read column-major.
-    GemmArgs<T> wg;
-    wg.m = oc, wg.n = g.patch(), wg.k = n;
-    wg.a = dy_chunk, wg.lda = oc, wg.a_col_major = true;
-    wg.b = rows, wg.ldb = ld;
-    wg.c = dw, wg.ldc = ld;
-    wg.accumulate = true;
-    gemm(wg);
-    if (dx == nullptr) continue;
-    // rows[p][k] = sum_o dy[p][o] * w[o][k], with dy transposed so A is read column-major.
-    for (int p = 0; p < n; ++p)
-      for (int o = 0; o < oc; ++o)
-        dy_t[static_cast<std::size_t>(o) * n + p] = dy_chunk[static_cast<std::size_t>(p) * oc + o];
-    GemmArgs<T> xg;
-    xg.m = n, xg.n = g.patch(), xg.k = oc;
-    xg.a = dy_t, xg.lda = n, xg.a_col_major = true;
-    xg.b = w_ck, xg.ldb = ld;
-    xg.c = rows, xg.ldc = ld;
-    gemm(xg);
-    col2im_add(g, rows, ld, c0, c1, dx);
   }
+  for (int p = 0; p < pixels; ++p)
+    for (int o = 0; o < oc; ++o) db[o] += dy[static_cast<std::size_t>(p) * oc + o];
+
+  // dw[o][k] += sum_p dy[p][o] * patch[p][k], with dy read column-major as A.
+  if (conv_patches_in_place(g)) {
+    // One output row and one kernel row at a time: B is the input itself, pixel rows
+    // stride_w * in_c apart (overlapping, which reading allows).
+    for (int oy = 0; oy < oh; ++oy)
+      for (int kh = 0; kh < g.kernel_h; ++kh) {
+        GemmArgs<T> wg;
+        wg.m = oc, wg.n = run, wg.k = ow;
+        wg.a = dy + static_cast<std::size_t>(oy) * ow * oc, wg.lda = oc, wg.a_col_major = true;
+        wg.b = x + (oy * g.stride_h + kh) * in_row, wg.ldb = pixel_step;
+        wg.c = dw + kh * run, wg.ldc = ks;
+        wg.accumulate = true;
+        gemm(wg);
+      }
+  } else {
+    const int chunk = conv_chunk_rows(g);
+    for (int c0 = 0; c0 < pixels; c0 += chunk) {
+      const int c1 = std::min(pixels, c0 + chunk);
+      im2col(g, x, c0, c1, scratch, ks);
+      GemmArgs<T> wg;
+      wg.m = oc, wg.n = g.patch(), wg.k = c1 - c0;
+      wg.a = dy + static_cast<std::size_t>(c0) * oc, wg.lda = oc, wg.a_col_major = true;
+      wg.b = scratch, wg.ldb = ks;
+      wg.c = dw, wg.ldc = ks;
+      wg.accumulate = true;
+      gemm(wg);
+    }
+  }
+  if (dx == nullptr) return;
+
+  // dx += dy w, a kernel row at a time: the product's rows (one per output pixel) are added onto
+  // their overlapping places in the image in order, which is col2im without a patch buffer.
+  T* dy_t = scratch + conv_patch_rows_floats(g);
+  for (int p = 0; p < pixels; ++p)
+    for (int o = 0; o < oc; ++o)
+      dy_t[static_cast<std::size_t>(o) * pixels + p] = dy[static_cast<std::size_t>(p) * oc + o];
+  std::fill(dx, dx + g.in_size(), T(0));
+  for (int oy = 0; oy < oh; ++oy)
+    for (int kh = 0; kh < g.kernel_h; ++kh) {
+      GemmArgs<T> xg;
+      xg.m = ow, xg.n = run, xg.k = oc;
+      xg.a = dy_t + static_cast<std::size_t>(oy) * ow, xg.lda = pixels, xg.a_col_major = true;
+      xg.b = w_ck + kh * run, xg.ldb = ks;
+      xg.c = dx + (oy * g.stride_h + kh) * in_row, xg.ldc = pixel_step;
+      xg.accumulate_rows_in_order = true;
+      gemm(xg);
+    }
 }
 
 #define E2E_CONV_INSTANTIATE(T)                                                                \

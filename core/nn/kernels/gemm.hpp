@@ -35,6 +35,10 @@ struct GemmArgs {
   T* c = nullptr;
   std::ptrdiff_t ldc = 0;
   bool accumulate = false;  // C += A B instead of C = A B
+  // C += A B with each row of the product added to C in turn, after it is computed, so rows of C
+  // may overlap in memory: the input gradient of a convolution is added straight onto the
+  // image (col2im inside the GEMM). Not with bias or relu.
+  bool accumulate_rows_in_order = false;
   const T* bias = nullptr;  // n values added to every row (not with accumulate)
   bool relu = false;        // C = max(C, 0) on the final result
 };

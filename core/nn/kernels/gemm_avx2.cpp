@@ -21,14 +21,26 @@ struct Avx2 {
   static constexpr int kRows = 4;
   static constexpr int kBlockFloats = 6144;
 
+  // Vector I of the tile (row I / NV, column block I % NV) in C; the last column block is masked.
+  template <int NV, std::size_t I>
+  static E2E_INLINE __m256 load_c(const Tile<float>& t, __m256i tail) {
+    const float* p = t.c + (I / NV) * t.ldc + 8 * (I % NV);
+    return I % NV + 1 == NV ? _mm256_maskload_ps(p, tail) : _mm256_loadu_ps(p);
+  }
+  template <int NV, std::size_t I>
+  static E2E_INLINE void store_c(const Tile<float>& t, __m256i tail, __m256 v) {
+    float* p = t.c + (I / NV) * t.ldc + 8 * (I % NV);
+    if (I % NV + 1 == NV)
+      _mm256_maskstore_ps(p, tail, v);
+    else
+      _mm256_storeu_ps(p, v);
+  }
+
   template <int NV, std::size_t... I>
   static E2E_INLINE void start(__m256* acc, const Tile<float>& t, __m256i tail,
                                std::index_sequence<I...>) {
     if (t.load_c) {
-      ((acc[I] = (I % NV + 1 == NV)
-                     ? _mm256_maskload_ps(t.c + (I / NV) * t.ldc + 8 * (I % NV), tail)
-                     : _mm256_loadu_ps(t.c + (I / NV) * t.ldc + 8 * (I % NV))),
-       ...);
+      ((acc[I] = load_c<NV, I>(t, tail)), ...);
     } else if (t.bias != nullptr) {
       ((acc[I] = (I % NV + 1 == NV) ? _mm256_maskload_ps(t.bias + 8 * (I % NV), tail)
                                     : _mm256_loadu_ps(t.bias + 8 * (I % NV))),
@@ -56,10 +68,13 @@ struct Avx2 {
   template <int NV, std::size_t... I>
   static E2E_INLINE void finish(__m256* acc, const Tile<float>& t, __m256i tail,
                                 std::index_sequence<I...>) {
+    if (t.add_to_c) {
+      // Left to right: row i is stored before row i + 1 is loaded, so overlapping rows add up.
+      (store_c<NV, I>(t, tail, _mm256_add_ps(acc[I], load_c<NV, I>(t, tail))), ...);
+      return;
+    }
     if (t.relu) ((acc[I] = _mm256_max_ps(acc[I], _mm256_setzero_ps())), ...);
-    ((I % NV + 1 == NV ? _mm256_maskstore_ps(t.c + (I / NV) * t.ldc + 8 * (I % NV), tail, acc[I])
-                       : _mm256_storeu_ps(t.c + (I / NV) * t.ldc + 8 * (I % NV), acc[I])),
-     ...);
+    (store_c<NV, I>(t, tail, acc[I]), ...);
   }
 
   template <int MR, int NV, bool ColA>

@@ -22,14 +22,26 @@ struct Avx512 {
   static constexpr int kRows = 8;
   static constexpr int kBlockFloats = 6144;  // 24 KiB of B per depth block: half of L1
 
+  // Vector I of the tile (row I / NV, column block I % NV) in C; the last column block is masked.
+  template <int NV, std::size_t I>
+  static E2E_INLINE __m512 load_c(const Tile<float>& t, __mmask16 tail) {
+    const float* p = t.c + (I / NV) * t.ldc + 16 * (I % NV);
+    return I % NV + 1 == NV ? _mm512_maskz_loadu_ps(tail, p) : _mm512_loadu_ps(p);
+  }
+  template <int NV, std::size_t I>
+  static E2E_INLINE void store_c(const Tile<float>& t, __mmask16 tail, __m512 v) {
+    float* p = t.c + (I / NV) * t.ldc + 16 * (I % NV);
+    if (I % NV + 1 == NV)
+      _mm512_mask_storeu_ps(p, tail, v);
+    else
+      _mm512_storeu_ps(p, v);
+  }
+
   template <int NV, std::size_t... I>
   static E2E_INLINE void start(__m512* acc, const Tile<float>& t, __mmask16 tail,
                                std::index_sequence<I...>) {
     if (t.load_c) {
-      ((acc[I] = (I % NV + 1 == NV)
-                     ? _mm512_maskz_loadu_ps(tail, t.c + (I / NV) * t.ldc + 16 * (I % NV))
-                     : _mm512_loadu_ps(t.c + (I / NV) * t.ldc + 16 * (I % NV))),
-       ...);
+      ((acc[I] = load_c<NV, I>(t, tail)), ...);
     } else if (t.bias != nullptr) {
       ((acc[I] = (I % NV + 1 == NV) ? _mm512_maskz_loadu_ps(tail, t.bias + 16 * (I % NV))
                                     : _mm512_loadu_ps(t.bias + 16 * (I % NV))),
@@ -57,11 +69,14 @@ struct Avx512 {
   template <int NV, std::size_t... I>
   static E2E_INLINE void finish(__m512* acc, const Tile<float>& t, __mmask16 tail,
                                 std::index_sequence<I...>) {
+    if (t.add_to_c) {
+      // Left to right: row i is stored before row i + 1 is loaded, so overlapping rows add up.
+      (store_c<NV, I>(t, tail, _mm512_add_ps(acc[I], load_c<NV, I>(t, tail))), ...);
+      return;
+    }
     // The zero-masked form: GCC 12 warns that _mm512_max_ps reads an undefined vector.
     if (t.relu) ((acc[I] = _mm512_maskz_max_ps(0xFFFF, acc[I], _mm512_setzero_ps())), ...);
-    ((I % NV + 1 == NV ? _mm512_mask_storeu_ps(t.c + (I / NV) * t.ldc + 16 * (I % NV), tail, acc[I])
-                       : _mm512_storeu_ps(t.c + (I / NV) * t.ldc + 16 * (I % NV), acc[I])),
-     ...);
+    (store_c<NV, I>(t, tail, acc[I]), ...);
   }
 
   template <int MR, int NV, bool ColA>

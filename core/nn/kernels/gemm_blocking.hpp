@@ -28,6 +28,7 @@ struct Tile {
   int tail;                       // valid lanes in the last vector, 1..kLanes
   bool load_c;                    // start from C (accumulating, or a later depth block)
   bool relu;
+  bool add_to_c;  // finish by adding the tile to C row after row (rows of C may overlap)
 };
 
 template <typename T>
@@ -69,9 +70,10 @@ void run_gemm(const GemmArgs<T>& g) {
       t.segment_stride = segment > 0 ? g.a_segment_stride : 0;
       const std::ptrdiff_t a_depth =
           segment > 0 ? static_cast<std::ptrdiff_t>(p0 / segment) * g.a_segment_stride : p0;
-      t.load_c = g.accumulate || p0 > 0;
-      t.bias = (!t.load_c && g.bias != nullptr) ? g.bias + j0 : nullptr;
-      t.relu = g.relu && p0 + kb >= g.k;
+      t.add_to_c = g.accumulate_rows_in_order;
+      t.load_c = !t.add_to_c && (g.accumulate || p0 > 0);
+      t.bias = (!t.load_c && !t.add_to_c && g.bias != nullptr) ? g.bias + j0 : nullptr;
+      t.relu = !t.add_to_c && g.relu && p0 + kb >= g.k;
       t.b = g.b + static_cast<std::ptrdiff_t>(p0) * g.ldb + j0;
       for (int i0 = 0; i0 < g.m; i0 += R) {
         const int mr = std::min(R, g.m - i0);

@@ -35,8 +35,10 @@ struct Portable {
       }
     }
     for (int i = 0; i < MR; ++i)
-      for (int j = 0; j < width; ++j)
-        t.c[i * t.ldc + j] = t.relu ? std::max(acc[i][j], T(0)) : acc[i][j];
+      for (int j = 0; j < width; ++j) {
+        T& c = t.c[i * t.ldc + j];
+        c = t.add_to_c ? c + acc[i][j] : (t.relu ? std::max(acc[i][j], T(0)) : acc[i][j]);
+      }
   }
 };
 

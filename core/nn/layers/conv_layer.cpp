@@ -92,7 +92,7 @@ class ConvLayer final : public Layer {
  private:
   std::size_t packed_floats() const {
     return static_cast<std::size_t>(g_.patch()) * g_.out_c_stride() +
-           static_cast<std::size_t>(g_.out_c) * g_.patch_stride();
+           (conv_backward_weights_floats(g_) + 15) / 16 * 16;
   }
   std::size_t partial_floats() const {
     return static_cast<std::size_t>(g_.out_c) * g_.patch_stride() + g_.out_c;

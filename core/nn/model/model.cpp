@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/nn/kernels/gemm.hpp"
 #include "core/nn/optim/gradient_clip.hpp"
 #include "core/nn/optim/mse_loss.hpp"
 
@@ -143,7 +144,8 @@ void Model::ensure_capacity(int samples) {
       const Layer& l = *layers_[i];
       rows_in[i] = rows;
       rows = l.output_rows(rows);
-      const std::size_t out = static_cast<std::size_t>(rows) * l.out_dims().size();
+      // Activations get kGemmPad floats of slack: the GEMM reads whole vectors past an image.
+      const std::size_t out = static_cast<std::size_t>(rows) * l.out_dims().size() + kGemmPad;
       outputs_[i] = arena_.take_floats(out);
       grads_[i] = arena_.take_floats(out);
       scratch[i] = arena_.take_floats(l.scratch_floats(rows_in[i], threads_));
