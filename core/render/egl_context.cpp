@@ -306,25 +306,32 @@ EglContext::~EglContext() {
 }
 
 EglContext::Current::Current(const EglContext& context)
-    : previous_display_(eglGetCurrentDisplay()),
+    : display_(context.display_),
+      previous_display_(eglGetCurrentDisplay()),
       previous_draw_(eglGetCurrentSurface(EGL_DRAW)),
       previous_read_(eglGetCurrentSurface(EGL_READ)),
       previous_context_(eglGetCurrentContext()),
-      switched_(previous_context_ != context.context_) {
+      previous_api_(eglQueryAPI()),
+      switched_(previous_api_ != EGL_OPENGL_API || previous_context_ != context.context_) {
   if (!switched_) return;
   eglBindAPI(EGL_OPENGL_API);
-  if (eglMakeCurrent(context.display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context.context_) !=
-      EGL_TRUE) {
+  if (eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context.context_) != EGL_TRUE) {
+    eglBindAPI(previous_api_);
     fail(ErrorCode::kRender, "eglMakeCurrent failed (" + egl_error_name(eglGetError()) +
                                  "): is this renderer in use on another thread?");
   }
-  // Remembered so the restore below unbinds on the display it bound on.
-  if (previous_display_ == EGL_NO_DISPLAY) previous_display_ = context.display_;
 }
 
 EglContext::Current::~Current() {
   if (!switched_) return;
-  eglMakeCurrent(previous_display_, previous_draw_, previous_read_, previous_context_);
+  // EGL keeps one current context per client API and thread: give back the OpenGL slot to the
+  // context that held it (or to none), then rebind the API the caller had bound.
+  if (previous_api_ == EGL_OPENGL_API && previous_context_ != EGL_NO_CONTEXT) {
+    eglMakeCurrent(previous_display_, previous_draw_, previous_read_, previous_context_);
+  } else {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
+  eglBindAPI(previous_api_);
 }
 
 }  // namespace e2e::render

@@ -49,10 +49,12 @@ class EglContext {
     Current& operator=(const Current&) = delete;
 
    private:
+    void* display_;
     void* previous_display_;
     void* previous_draw_;
     void* previous_read_;
     void* previous_context_;
+    unsigned previous_api_;
     bool switched_;
   };
 

@@ -52,8 +52,6 @@ void copy_rgba_to_rgb(const std::uint8_t* rgba, std::size_t row_bytes, const Vie
   }
 }
 
-}  // namespace
-
 // GL state that must be created and destroyed with the context current.
 struct GlState {
   GlState(const SceneMeshes& meshes, const RendererOptions& options, int target_width,
@@ -81,6 +79,8 @@ struct GlState {
   std::optional<RenderTarget> view_target;  // for render_view, resized on demand
   std::vector<std::uint8_t> staging;        // uniform bytes and render_view pixels
 };
+
+}  // namespace
 
 struct Renderer::Impl {
   Impl(const map::RoadNetwork& network, const world::StaticScene& scene, RendererOptions o)
@@ -217,6 +217,7 @@ struct Renderer::Impl {
   RendererOptions options;
   EglContext context;
   std::vector<Viewport> viewports;
+  std::vector<CameraView> rig_views;  // of the frame being begun, kept to reuse its storage
   WeatherLook look;
   RenderStats stats;
   std::optional<GlState> gl;  // last: destroyed first, with the context current
@@ -253,13 +254,12 @@ std::size_t Renderer::image_bytes(std::size_t camera) const {
 void Renderer::begin_frame(const world::WorldSnapshot& snapshot) {
   Impl& m = *impl_;
   const world::VehicleSnapshot& ego = find_vehicle(snapshot, -1);
-  std::vector<CameraView> views;
-  views.reserve(m.options.cameras.size());
-  for (const CameraSpec& c : m.options.cameras) views.push_back(place_camera(c, ego.pose));
+  m.rig_views.clear();
+  for (const CameraSpec& c : m.options.cameras) m.rig_views.push_back(place_camera(c, ego.pose));
   EglContext::Current current(m.context);
   const RenderTarget& target = m.gl->ring.next_target();
   m.gl->scene.set_vehicles(snapshot.vehicles, ego.id);
-  m.draw(views, m.viewports, snapshot, ego, target);
+  m.draw(m.rig_views, m.viewports, snapshot, ego, target);
   m.gl->ring.submit();
 }
 

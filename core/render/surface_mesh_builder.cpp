@@ -2,6 +2,7 @@
 // simplified samples (the scene's strips keep every 0.5 m sample); junctions are drawn as their
 // outline once instead of as a dozen overlapping connecting lanes, which the rasteriser would
 // shade over and over.
+#include <algorithm>
 #include <cmath>
 
 #include "core/render/polyline_simplify.hpp"

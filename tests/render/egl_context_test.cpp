@@ -1,5 +1,6 @@
 #include "core/render/egl_context.hpp"
 
+#include <EGL/egl.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -47,6 +48,24 @@ TEST(EglContext, CreatesAHeadlessCoreContext) {
   EglContext context;
   EXPECT_NE(context.description().find("OpenGL"), std::string::npos) << context.description();
   EglContext::Current current(context);
+}
+
+TEST(EglContext, CurrentRestoresWhatWasCurrentBefore) {
+  EglContext a, b;
+  ASSERT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
+  {
+    EglContext::Current outer(a);
+    const EGLContext ours = eglGetCurrentContext();
+    EXPECT_NE(ours, EGL_NO_CONTEXT);
+    {
+      EglContext::Current inner(b);
+      EXPECT_NE(eglGetCurrentContext(), ours);
+    }
+    EXPECT_EQ(eglGetCurrentContext(), ours);
+  }
+  EXPECT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
+  // Released, the context can be made current on another thread.
+  std::thread([&a] { EglContext::Current elsewhere(a); }).join();
 }
 
 TEST(EglContext, NoEglPlatformGivesTheDocumentedError) {
