@@ -72,11 +72,13 @@ e2e_world& world_with_episode(e2e_world* w, const char* name) {
 
 void reset_world(e2e_world& w, const e2e_world_params_t& p) {
   EpisodeSettings s = episode_settings(p);
+  const CameraSettings cameras = camera_settings(p);
   w.has_episode = false;
   w.expert.reset();
   w.expert.emplace(agents::AutopilotParams{}, s.noise);
   w.world.reset(s.config);
   w.expert->reset(w.world, p.seed);
+  w.cameras.sync(w.world, cameras);
   // From the config's copies: p's strings may be the handle's own (an auto-reset passes w.params).
   w.town = s.config.town;
   w.weather = s.config.weather;

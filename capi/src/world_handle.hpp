@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "capi/src/world_cameras.hpp"
 #include "core/agents/expert_driver.hpp"
 #include "core/eval/topdown_view.hpp"
 #include "core/world/world.hpp"
@@ -36,6 +37,7 @@ struct e2e_world {
   e2e::world::WorldSnapshot snapshot;  // scratch for observations and vehicle queries
   std::unique_ptr<e2e::eval::TopdownView> view;
   cv::Mat frame;
+  e2e::capi::WorldCameras cameras;
 };
 
 namespace e2e::capi {

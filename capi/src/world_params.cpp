@@ -47,6 +47,12 @@ e2e_world_params_t default_world_params() {
   p.penalty_moderate = r.moderate;
   p.penalty_severe = r.severe;
   p.penalty_catastrophic = r.catastrophic;
+  const CameraSettings cam;
+  p.cameras = cam.count;
+  p.camera_width = cam.width;
+  p.camera_height = cam.height;
+  p.camera_fov_deg = cam.fov_deg;
+  p.egl_device = cam.egl_device;
   return p;
 }
 
@@ -98,6 +104,12 @@ EpisodeSettings episode_settings(const e2e_world_params_t& p) {
   require_finite_nonneg(p.penalty_catastrophic, "penalty_catastrophic");
   s.penalties = {p.penalty_minor, p.penalty_moderate, p.penalty_severe, p.penalty_catastrophic};
   return s;
+}
+
+CameraSettings camera_settings(const e2e_world_params_t& p) {
+  CameraSettings c{p.cameras, p.camera_width, p.camera_height, p.camera_fov_deg, p.egl_device};
+  check_camera_settings(c);
+  return c;
 }
 
 }  // namespace e2e::capi

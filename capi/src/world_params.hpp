@@ -21,5 +21,7 @@ struct EpisodeSettings {
 // Checks what the engine does not (enums, strings, penalties) and converts; kInvalidArg naming
 // the field.
 EpisodeSettings episode_settings(const e2e_world_params_t& p);
+// The camera fields, checked (kInvalidArg naming the field).
+CameraSettings camera_settings(const e2e_world_params_t& p);
 
 }  // namespace e2e::capi

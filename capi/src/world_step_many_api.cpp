@@ -1,10 +1,12 @@
 // e2e_world_step_many: n worlds stepped on native threads (OpenMP, its thread count from the call),
-// with optional auto-reset, writing observations, rewards and episode ends into caller arrays.
+// with optional auto-reset, writing observations, rewards, episode ends and camera frames into
+// caller arrays.
 #include <omp.h>
 
 #include <algorithm>
 #include <cstring>
 #include <mutex>
+#include <span>
 #include <string>
 
 #include "capi/src/api_guard.hpp"
@@ -28,9 +30,36 @@ e2e_step_many_params_t default_step_many_params() {
   return p;
 }
 
+bool wants_images(const e2e_step_many_params_t& p) {
+  return p.images != nullptr || p.final_images != nullptr;
+}
+
+std::span<uint8_t> frame_of(uint8_t* images, size_t i, const e2e_world& w,
+                            const e2e_step_many_params_t& p) {
+  return std::span(images + i * p.image_bytes, w.cameras.frame_bytes());
+}
+
+void require_cameras(const e2e_world& w, const e2e_step_many_params_t& p) {
+  if (!w.cameras.enabled()) {
+    fail(ErrorCode::kBadState,
+         "params.images is set but the world renders no cameras (reset it with params.cameras)");
+  }
+  if (w.cameras.frame_bytes() > p.image_bytes) {
+    fail(ErrorCode::kBufferTooSmall, "params.image_bytes is " + std::to_string(p.image_bytes) +
+                                         ", the world's frame needs " +
+                                         std::to_string(w.cameras.frame_bytes()));
+  }
+  if (w.cameras.frames_in_flight() > 0) {
+    fail(ErrorCode::kBadState, "the world has frames in flight: finish them first");
+  }
+}
+
+// Steps world i and, with params.images, begins the frame of its new state (finished by the
+// second pass, so that the rasteriser works on it while the other worlds step).
 void step_one(e2e_world* handle, size_t i, const e2e_control_t* controls,
               const e2e_step_many_params_t& p) {
   e2e_world& w = e2e::capi::world_with_episode(handle);
+  if (wants_images(p)) require_cameras(w, p);
   if (controls) {
     e2e::capi::step_world(w, controls[i]);
   } else {
@@ -47,11 +76,18 @@ void step_one(e2e_world* handle, size_t i, const e2e_control_t* controls,
     if (p.final_observations) {
       e2e::capi::write_observation(w.world, p.final_observations + i * E2E_OBS_SIZE);
     }
+    if (p.final_images) w.cameras.render(w.world, w.snapshot, frame_of(p.final_images, i, w, p));
     e2e_world_params_t next = w.params;
     next.seed = e2e::map::SeededRandom(next.seed).next();
     e2e::capi::reset_world(w, next);
   }
   if (p.observations) e2e::capi::write_observation(w.world, p.observations + i * E2E_OBS_SIZE);
+  if (p.images) w.cameras.begin(w.world, w.snapshot);
+}
+
+void finish_one(e2e_world* handle, size_t i, const e2e_step_many_params_t& p) {
+  e2e_world& w = e2e::capi::world_with_episode(handle);
+  if (w.cameras.frames_in_flight() > 0) w.cameras.finish(frame_of(p.images, i, w, p));
 }
 
 // The first failure by world index, so that the message does not depend on thread timing.
@@ -106,17 +142,27 @@ E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_c
     const int threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(cores), n));
     FirstError error;
     const auto count = static_cast<long long>(n);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
-    for (long long k = 0; k < count; ++k) {
-      const auto i = static_cast<size_t>(k);
+    const auto guarded = [&error](size_t i, auto&& body) {
       try {
-        step_one(worlds[i], i, controls, p);
+        body();
       } catch (const e2e::Error& e) {
         error.record(i, e.code(), e.what());
       } catch (const std::exception& e) {
         error.record(i, ErrorCode::kInternal, std::string("internal error: ") + e.what());
       } catch (...) {
         error.record(i, ErrorCode::kInternal, "internal error (unknown exception)");
+      }
+    };
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
+    for (long long k = 0; k < count; ++k) {
+      const auto i = static_cast<size_t>(k);
+      guarded(i, [&] { step_one(worlds[i], i, controls, p); });
+    }
+    if (p.images) {
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
+      for (long long k = 0; k < count; ++k) {
+        const auto i = static_cast<size_t>(k);
+        guarded(i, [&] { finish_one(worlds[i], i, p); });
       }
     }
     error.rethrow();

@@ -51,6 +51,12 @@ typedef struct e2e_world_params {
   double penalty_moderate;     /* default 10 */
   double penalty_severe;       /* default 25 */
   double penalty_catastrophic; /* default 50 */
+  /* Cameras (e2e_render.h). 0 (default): no rendering; 1: the centre camera; 3: the paper's
+   * left, centre and right cameras (2.0 m forward, 1.4 m up, 1 m apart, looking ahead). */
+  int32_t cameras;
+  int32_t camera_width, camera_height; /* pixels, 1..4096; default 300 x 180 */
+  double camera_fov_deg;               /* horizontal, (1, 170); default 90 */
+  int32_t egl_device; /* EGL device; -1 (default): E2E_EGL_DEVICE, else the first that works */
 } e2e_world_params_t;
 
 E2E_API e2e_status_t e2e_world_default_params(e2e_world_params_t* params);
@@ -296,6 +302,13 @@ typedef struct e2e_step_many_params {
   uint8_t* terminated;
   uint8_t* truncated;
   uint8_t* ended;
+  /* Worlds with cameras (e2e_render.h): world i's frame of the state after the step goes to
+   * images + i * image_bytes, and with auto_reset the frame of an ended episode's last state to
+   * final_images + i * image_bytes. image_bytes must hold every world's frame. The frames are
+   * rendered on the stepping threads, each world's renderer in its own thread. */
+  uint8_t* images;
+  uint8_t* final_images;
+  size_t image_bytes;
 } e2e_step_many_params_t;
 
 E2E_API e2e_status_t e2e_step_many_default_params(e2e_step_many_params_t* params);

@@ -1,0 +1,116 @@
+// e2e_world_render_* / camera_layout / set_render_pose / render_device: a world's camera frames,
+// chase pictures and renderer (e2e_render.h).
+#include <span>
+#include <string>
+
+#include "capi/src/api_guard.hpp"
+#include "capi/src/world_handle.hpp"
+#include "core/render/renderer.hpp"
+#include "e2e/e2e.h"
+
+using e2e::ErrorCode;
+using e2e::fail;
+using e2e::capi::api_call;
+using e2e::capi::require_arg;
+using e2e::capi::world_with_episode;
+
+static_assert(E2E_MAX_FRAMES_IN_FLIGHT == e2e::render::Renderer::kMaxFramesInFlight);
+
+namespace {
+
+// The size-query convention for a picture of `bytes`: false when the caller only asked.
+bool wants_bytes(const uint8_t* buf, size_t cap, size_t* needed, size_t bytes, const char* what) {
+  if (needed) *needed = bytes;
+  if (buf == nullptr) {
+    if (needed == nullptr) fail(ErrorCode::kInvalidArg, "both buf and needed are NULL");
+    return false;
+  }
+  if (cap < bytes) {
+    fail(ErrorCode::kBufferTooSmall, "buf holds " + std::to_string(cap) + " bytes, " + what +
+                                         " needs " + std::to_string(bytes));
+  }
+  return true;
+}
+
+std::string frame_shape(const e2e::capi::WorldCameras& c) {
+  return "the frame (" + std::to_string(c.count()) + " x " + std::to_string(c.height()) + " x " +
+         std::to_string(c.width()) + " x 3)";
+}
+
+}  // namespace
+
+extern "C" {
+
+E2E_API e2e_status_t e2e_world_camera_layout(const e2e_world_t* world, int32_t* count,
+                                             int32_t* height, int32_t* width, size_t* frame_bytes) {
+  return api_call("e2e_world_camera_layout", [&] {
+    const e2e_world& w = world_with_episode(world);
+    if (count) *count = w.cameras.count();
+    if (height) *height = w.cameras.enabled() ? w.cameras.height() : 0;
+    if (width) *width = w.cameras.enabled() ? w.cameras.width() : 0;
+    if (frame_bytes) *frame_bytes = w.cameras.frame_bytes();
+  });
+}
+
+E2E_API e2e_status_t e2e_world_render_begin(e2e_world_t* world) {
+  return api_call("e2e_world_render_begin", [&] {
+    e2e_world& w = world_with_episode(world);
+    w.cameras.begin(w.world, w.snapshot);
+  });
+}
+
+E2E_API e2e_status_t e2e_world_render_finish(e2e_world_t* world, uint8_t* buf, size_t cap,
+                                             size_t* needed) {
+  return api_call("e2e_world_render_finish", [&] {
+    e2e_world& w = world_with_episode(world);
+    const size_t bytes = w.cameras.frame_bytes();
+    if (!wants_bytes(buf, cap, needed, bytes, frame_shape(w.cameras).c_str())) return;
+    w.cameras.finish(std::span(buf, bytes));
+  });
+}
+
+E2E_API e2e_status_t e2e_world_render_frames_in_flight(const e2e_world_t* world, int32_t* out) {
+  return api_call("e2e_world_render_frames_in_flight", [&] {
+    const e2e_world& w = world_with_episode(world);
+    require_arg(out, "out");
+    *out = w.cameras.frames_in_flight();
+  });
+}
+
+E2E_API e2e_status_t e2e_world_render_chase(e2e_world_t* world, int32_t width, int32_t height,
+                                            uint8_t* buf, size_t cap, size_t* needed) {
+  return api_call("e2e_world_render_chase", [&] {
+    e2e_world& w = world_with_episode(world);
+    if (width < 1 || width > 4096 || height < 1 || height > 4096) {
+      fail(ErrorCode::kInvalidArg, "width and height must be in 1..4096, got " +
+                                       std::to_string(width) + " x " + std::to_string(height));
+    }
+    const size_t bytes = static_cast<size_t>(width) * static_cast<size_t>(height) * 3;
+    const std::string what =
+        "the picture (" + std::to_string(height) + " x " + std::to_string(width) + " x 3)";
+    if (!wants_bytes(buf, cap, needed, bytes, what.c_str())) return;
+    w.cameras.chase(w.world, w.snapshot, width, height, std::span(buf, bytes));
+  });
+}
+
+E2E_API e2e_status_t e2e_world_set_render_pose(e2e_world_t* world, int32_t enabled, double x,
+                                               double y, double yaw) {
+  return api_call("e2e_world_set_render_pose", [&] {
+    e2e_world& w = world_with_episode(world);
+    if (enabled) {
+      w.cameras.set_pose(x, y, yaw);
+    } else {
+      w.cameras.clear_pose();
+    }
+  });
+}
+
+E2E_API e2e_status_t e2e_world_render_device(const e2e_world_t* world, char* buf, size_t cap,
+                                             size_t* needed) {
+  return api_call("e2e_world_render_device", [&] {
+    const e2e_world& w = world_with_episode(world);
+    e2e::capi::copy_string_out(w.cameras.device(), buf, cap, needed);
+  });
+}
+
+}  // extern "C"
