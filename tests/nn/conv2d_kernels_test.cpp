@@ -68,8 +68,6 @@ TEST(Conv2dKernels, BackwardMatchesCentralDifferences) {
        {ConvGeometry{7, 9, 3, 4, 3, 2, 2, 1}, ConvGeometry{6, 6, 5, 18, 3, 3, 1, 1},
         ConvGeometry{9, 11, 2, 3, 5, 5, 2, 2}, ConvGeometry{7, 8, 12, 5, 3, 3, 2, 2},
         ConvGeometry{5, 6, 20, 17, 2, 2, 1, 1}}) {
-    // Short kernel rows have their patches unrolled, long ones (36, 40 floats) read in place.
-    ASSERT_EQ(conv_patches_in_place(geo), geo.kernel_w * geo.in_c >= 32);
     ConvRun<double> run(geo);
     std::vector<double> x = random_vector(geo.in_size(), 1);
     std::vector<double> w = random_vector(static_cast<std::size_t>(geo.out_c) * geo.patch(), 2);

@@ -6,32 +6,6 @@
 #include "core/nn/kernels/gemm.hpp"
 
 namespace e2e::nn {
-namespace {
-
-constexpr int kChunkBytes = 256 * 1024;
-constexpr int kRowMultiple = 8;  // the AVX-512 tile height; the other tiles divide it
-// Kernel rows at least this long (kw x in_c floats) are read in place by the weight-gradient
-// GEMM; shorter ones (the first layer's 5 x 3) make too narrow a product and are unrolled.
-constexpr int kInPlaceRun = 32;
-
-// Unrolls the patches of output pixels [p0, p1) into rows of `ld` floats.
-template <typename T>
-void im2col(const ConvGeometry& g, const T* x, int p0, int p1, T* rows, std::ptrdiff_t ld) {
-  const int ow = g.out_w();
-  const int run = g.kernel_w * g.in_c;
-  for (int p = p0; p < p1; ++p) {
-    const int oy = p / ow, ox = p % ow;
-    T* dst = rows + (p - p0) * ld;
-    for (int kh = 0; kh < g.kernel_h; ++kh) {
-      const T* src = x + (static_cast<std::size_t>(oy * g.stride_h + kh) * g.in_w +
-                          static_cast<std::size_t>(ox) * g.stride_w) *
-                             g.in_c;
-      std::memcpy(dst + kh * run, src, sizeof(T) * run);
-    }
-  }
-}
-
-}  // namespace
 
 int ConvGeometry::patch_stride() const {
   return round_up_to_pad(patch());
@@ -40,23 +14,8 @@ int ConvGeometry::out_c_stride() const {
   return round_up_to_pad(out_c);
 }
 
-bool conv_patches_in_place(const ConvGeometry& g) {
-  return g.kernel_w * g.in_c >= kInPlaceRun;
-}
-
-int conv_chunk_rows(const ConvGeometry& g) {
-  const int by_size = kChunkBytes / (g.patch_stride() * static_cast<int>(sizeof(float)));
-  const int rows = std::max(kRowMultiple, by_size / kRowMultiple * kRowMultiple);
-  return std::min(rows, (g.pixels() + kRowMultiple - 1) / kRowMultiple * kRowMultiple);
-}
-
-std::size_t conv_patch_rows_floats(const ConvGeometry& g) {
-  if (conv_patches_in_place(g)) return 0;
-  return static_cast<std::size_t>(conv_chunk_rows(g)) * g.patch_stride();
-}
-
 std::size_t conv_scratch_floats(const ConvGeometry& g) {
-  return conv_patch_rows_floats(g) + static_cast<std::size_t>(g.pixels()) * g.out_c;
+  return static_cast<std::size_t>(g.pixels()) * g.out_c;
 }
 
 std::size_t conv_backward_weights_floats(const ConvGeometry& g) {
@@ -117,39 +76,24 @@ void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw
   for (int p = 0; p < pixels; ++p)
     for (int o = 0; o < oc; ++o) db[o] += dy[static_cast<std::size_t>(p) * oc + o];
 
-  // dw[o][k] += sum_p dy[p][o] * patch[p][k], with dy read column-major as A.
-  if (conv_patches_in_place(g)) {
-    // One output row and one kernel row at a time: B is the input itself, pixel rows
-    // stride_w * in_c apart (overlapping, which reading allows).
-    for (int oy = 0; oy < oh; ++oy)
-      for (int kh = 0; kh < g.kernel_h; ++kh) {
-        GemmArgs<T> wg;
-        wg.m = oc, wg.n = run, wg.k = ow;
-        wg.a = dy + static_cast<std::size_t>(oy) * ow * oc, wg.lda = oc, wg.a_col_major = true;
-        wg.b = x + (oy * g.stride_h + kh) * in_row, wg.ldb = pixel_step;
-        wg.c = dw + kh * run, wg.ldc = ks;
-        wg.accumulate = true;
-        gemm(wg);
-      }
-  } else {
-    const int chunk = conv_chunk_rows(g);
-    for (int c0 = 0; c0 < pixels; c0 += chunk) {
-      const int c1 = std::min(pixels, c0 + chunk);
-      im2col(g, x, c0, c1, scratch, ks);
+  // dw[o][k] += sum_p dy[p][o] * patch[p][k], with dy read column-major as A; one output row
+  // and one kernel row at a time, B is the input itself: pixel rows stride_w * in_c apart
+  // (overlapping, which reading allows).
+  for (int oy = 0; oy < oh; ++oy)
+    for (int kh = 0; kh < g.kernel_h; ++kh) {
       GemmArgs<T> wg;
-      wg.m = oc, wg.n = g.patch(), wg.k = c1 - c0;
-      wg.a = dy + static_cast<std::size_t>(c0) * oc, wg.lda = oc, wg.a_col_major = true;
-      wg.b = scratch, wg.ldb = ks;
-      wg.c = dw, wg.ldc = ks;
+      wg.m = oc, wg.n = run, wg.k = ow;
+      wg.a = dy + static_cast<std::size_t>(oy) * ow * oc, wg.lda = oc, wg.a_col_major = true;
+      wg.b = x + (oy * g.stride_h + kh) * in_row, wg.ldb = pixel_step;
+      wg.c = dw + kh * run, wg.ldc = ks;
       wg.accumulate = true;
       gemm(wg);
     }
-  }
   if (dx == nullptr) return;
 
   // dx += dy w, a kernel row at a time: the product's rows (one per output pixel) are added onto
   // their overlapping places in the image in order, which is col2im without a patch buffer.
-  T* dy_t = scratch + conv_patch_rows_floats(g);
+  T* dy_t = scratch;
   for (int p = 0; p < pixels; ++p)
     for (int o = 0; o < oc; ++o)
       dy_t[static_cast<std::size_t>(o) * pixels + p] = dy[static_cast<std::size_t>(p) * oc + o];

@@ -2,9 +2,8 @@
 // 2-D convolution with valid padding on HWC images (channels innermost) as GEMMs over patch
 // matrices that are never copied: the forward pass reads patches in place (a segmented A, see
 // gemm.hpp), the weight gradient reads them one kernel row at a time, and the input gradient is
-// added straight onto the image row by row (GemmArgs::accumulate_rows_in_order). Only layers
-// with short kernel rows (the first, 5 x 3) unroll patch rows for the weight gradient.
-// Templated on the scalar so the gradient check runs the very same code in double.
+// added straight onto the image row by row (GemmArgs::accumulate_rows_in_order). Templated on the
+// scalar so the gradient check runs the very same code in double.
 //
 // Images x must be readable kGemmPad values past their end: the GEMM loads whole vectors.
 #include <cstddef>
@@ -29,13 +28,7 @@ struct ConvGeometry {
   std::size_t out_size() const { return static_cast<std::size_t>(pixels()) * out_c; }
 };
 
-// Whether the backward pass reads patches in place (kernel rows of 32 floats or more) rather
-// than unrolling chunks of them into patch rows (im2col).
-bool conv_patches_in_place(const ConvGeometry& g);
-int conv_chunk_rows(const ConvGeometry& g);
-std::size_t conv_patch_rows_floats(const ConvGeometry& g);
-// Backward scratch of one thread: patch rows when not in place, and the transposed output
-// gradient of one image.
+// Backward scratch of one thread: the transposed output gradient of one image.
 std::size_t conv_scratch_floats(const ConvGeometry& g);
 // Size of w_ck: its rows plus the padding the GEMM may read past the last kernel row.
 std::size_t conv_backward_weights_floats(const ConvGeometry& g);
