@@ -36,6 +36,8 @@ def declare(lib):
     _declare_world(lib)
     # ---- eval (e2e_eval.h) ----
     _declare_eval(lib)
+    # ---- render (e2e_render.h) ----
+    _declare_render(lib)
 
 
 class MapInfo(C.Structure):
@@ -197,7 +199,10 @@ class WorldParams(C.Structure):
                 ('stuck_after_s', C.c_double), ('end_on_collision', C.c_int32),
                 ('control_dt', C.c_double), ('physics_substeps', C.c_int32),
                 ('penalty_minor', C.c_double), ('penalty_moderate', C.c_double),
-                ('penalty_severe', C.c_double), ('penalty_catastrophic', C.c_double)]
+                ('penalty_severe', C.c_double), ('penalty_catastrophic', C.c_double),
+                ('cameras', C.c_int32), ('camera_width', C.c_int32),
+                ('camera_height', C.c_int32), ('camera_fov_deg', C.c_double),
+                ('egl_device', C.c_int32)]
 
 
 class Control(C.Structure):
@@ -270,7 +275,9 @@ class StepManyParams(C.Structure):
                 ('observations', C.POINTER(C.c_float)),
                 ('final_observations', C.POINTER(C.c_float)),
                 ('rewards', C.POINTER(C.c_double)), ('terminated', C.POINTER(C.c_uint8)),
-                ('truncated', C.POINTER(C.c_uint8)), ('ended', C.POINTER(C.c_uint8))]
+                ('truncated', C.POINTER(C.c_uint8)), ('ended', C.POINTER(C.c_uint8)),
+                ('images', C.POINTER(C.c_uint8)), ('final_images', C.POINTER(C.c_uint8)),
+                ('image_bytes', C.c_size_t)]
 
 
 def _declare_world(lib):
@@ -322,6 +329,30 @@ def _declare_world(lib):
     _fn(lib, 'e2e_world_step_many', c_status, P(VP), VP, S, P(StepManyParams))
     # e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out);
     _fn(lib, 'e2e_seed_next', c_status, C.c_uint64, P(C.c_uint64))
+
+
+# ---- render (e2e_render.h) ----
+MAX_FRAMES_IN_FLIGHT = 2  # E2E_MAX_FRAMES_IN_FLIGHT
+
+
+def _declare_render(lib):
+    P, S, VP, U8 = C.POINTER, C.c_size_t, C.c_void_p, C.c_uint8
+    # e2e_status_t e2e_world_camera_layout(const e2e_world_t* world, int32_t* count, int32_t* height, int32_t* width, size_t* frame_bytes);
+    _fn(lib, 'e2e_world_camera_layout', c_status, VP, P(C.c_int32), P(C.c_int32), P(C.c_int32),
+        P(S))
+    # e2e_status_t e2e_world_render_begin(e2e_world_t* world);
+    _fn(lib, 'e2e_world_render_begin', c_status, VP)
+    # e2e_status_t e2e_world_render_finish(e2e_world_t* world, uint8_t* buf, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_world_render_finish', c_status, VP, P(U8), S, P(S))
+    # e2e_status_t e2e_world_render_frames_in_flight(const e2e_world_t* world, int32_t* out);
+    _fn(lib, 'e2e_world_render_frames_in_flight', c_status, VP, P(C.c_int32))
+    # e2e_status_t e2e_world_render_chase(e2e_world_t* world, int32_t width, int32_t height, uint8_t* buf, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_world_render_chase', c_status, VP, C.c_int32, C.c_int32, P(U8), S, P(S))
+    # e2e_status_t e2e_world_set_render_pose(e2e_world_t* world, int32_t enabled, double x, double y, double yaw);
+    _fn(lib, 'e2e_world_set_render_pose', c_status, VP, C.c_int32, C.c_double, C.c_double,
+        C.c_double)
+    # e2e_status_t e2e_world_render_device(const e2e_world_t* world, char* buf, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_world_render_device', c_status, VP, C.c_char_p, S, P(S))
 
 
 # ---- eval (e2e_eval.h) ----

@@ -12,12 +12,19 @@ action space are clamped. reward = route progress in metres in the step minus a 
 infraction (minor 1, moderate 10, severe 25, catastrophic 50 by default). terminated: the route is
 completed or a route-ending failure happened (off route, stuck, collision with end_on_collision);
 truncated: the time limit.
+
+With cameras (Env(..., cameras=True), docs/RENDER.md) observations are a dict {'left', 'center',
+'right', 'measurements'}: H x W x 3 uint8 images of the cameras on the ego (views of one buffer
+the Env owns, overwritten by the next step or reset, like the vector) and the vector above;
+cameras=1 gives 'center' alone. camera_width, camera_height (300 x 180) and camera_fov_deg (90)
+set the cameras. render() then gives a chase-camera picture (render_size, W x H) instead of the
+top-down one.
 """
 import ctypes as C
 
 import numpy as np
 
-from . import _capi
+from . import _capi, camera_obs
 from .errors import check
 from .spaces import Box
 from .world import World, make_params, next_seed
@@ -57,16 +64,22 @@ class Env:
     """One world as an environment. Keyword arguments are the world's episode parameters (town,
     weather, route, vehicles, recovery, time_limit_s, end_on_collision, noise...); `seed` is the
     first episode's seed when reset() gets none; later resets without a seed continue with
-    e2edrive.world.next_seed of the last one."""
+    e2edrive.world.next_seed of the last one. cameras: False (measurement vectors), True or 3
+    (left, centre, right camera images too) or 1 (the centre camera). render_mode 'rgb_array':
+    render() returns the top-down picture at render_pixels_per_m, or with cameras a chase-camera
+    picture of render_size (width, height)."""
     metadata = {'render_modes': ['rgb_array'], 'render_fps': 20}
 
     def __init__(self, town='town2', seed=0, render_mode=None, render_pixels_per_m=2.0,
-                 **world_params):
+                 cameras=False, render_size=(640, 360), **world_params):
         if render_mode not in (None, 'rgb_array'):
             raise ValueError("render_mode must be None or 'rgb_array', got %r" % (render_mode,))
         self.render_mode = render_mode
         self._render_ppm = float(render_pixels_per_m)
+        count = camera_obs.camera_count(cameras)
         self._kwargs = dict(world_params, town=town)
+        if count:
+            self._kwargs['cameras'] = count
         make_params(**self._kwargs)  # bad keywords fail here, not at the first reset
         self._next_seed = int(seed)
         self._world = World()
@@ -75,6 +88,14 @@ class Env:
         self.action_space = Box(ACTION_LOW, ACTION_HIGH, dtype=np.float32)
         self._obs = np.zeros(OBS_SIZE, dtype=np.float32)
         self._obs_ptr = self._obs.ctypes.data_as(C.POINTER(C.c_float))
+        self._images = None
+        if count:
+            shape = camera_obs.frame_shape(count, self._kwargs)
+            self._images = np.zeros(shape, dtype=np.uint8)
+            self._camera_obs = camera_obs.observation(self._images, self._obs)
+            self.observation_space = camera_obs.observation_space(count, shape[1], shape[2],
+                                                                  self.observation_space)
+        self._render_size = (int(render_size[0]), int(render_size[1]))
         self._frame = None
         self._events = 0
         self.seed_in_use = None
@@ -88,9 +109,18 @@ class Env:
     def unwrapped(self):
         return self
 
+    @property
+    def cameras(self):
+        """How many cameras the observations carry (0, 1 or 3)."""
+        return 0 if self._images is None else self._images.shape[0]
+
     def _observe(self):
         check(self._world._lib.e2e_world_observation(self._world, self._obs_ptr, OBS_SIZE, None))
-        return self._obs
+        if self._images is None:
+            return self._obs
+        self._world.render_begin()
+        self._world.render_finish(self._images)
+        return self._camera_obs
 
     def reset(self, seed=None, options=None):
         """Starts an episode. options: world parameters for this episode only (e.g. {'town':
@@ -98,6 +128,7 @@ class Env:
         episode_seed = self._next_seed if seed is None else int(seed)
         kwargs = dict(self._kwargs)
         if options:
+            camera_obs.check_options(options)
             kwargs.update(options)
         self._world.reset(seed=episode_seed, **kwargs)
         self.seed_in_use = episode_seed
@@ -123,7 +154,7 @@ class Env:
         obs = self._observe()
         s = self._world.status_struct()
         info = {'status': self._world._lib.e2e_episode_status_name(s.status).decode(),
-                'route_completion': float(obs[OBS_NAMES.index('route_progress')])}
+                'route_completion': float(self._obs[OBS_NAMES.index('route_progress')])}
         if s.events > self._events:
             info['infractions'] = [e['kind'] for e in self._world.events(self._events)]
             self._events = s.events
@@ -131,7 +162,14 @@ class Env:
 
     def render(self):
         """A top-down RGB picture (H x W x 3 uint8) of the town, the route, the vehicles and the
-        lights; the Env's own buffer, overwritten by the next render()."""
+        lights, or with cameras a chase-camera picture of render_size; the Env's own buffer,
+        overwritten by the next render()."""
+        if self._images is not None:
+            w, h = self._render_size
+            if self._frame is None:
+                self._frame = np.zeros((h, w, 3), dtype=np.uint8)
+            self._world.render_chase(self._frame)
+            return self._frame
         h, w = self._world.topdown_size(self._render_ppm)
         if self._frame is None or self._frame.shape != (h, w, 3):
             self._frame = np.zeros((h, w, 3), dtype=np.uint8)

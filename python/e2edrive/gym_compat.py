@@ -3,10 +3,12 @@ gymnasium.spaces.Box spaces) around e2edrive.Env, for tools that require one, su
 gymnasium.utils.env_checker.check_env. Gymnasium is imported only here and only when asked for.
 
 Unlike Env, the adapter returns a copy of each observation: Gymnasium wrappers and checkers keep
-observations across steps, which a zero-copy buffer would overwrite."""
+observations across steps, which a zero-copy buffer would overwrite. With cameras=True the
+observation space is a gymnasium.spaces.Dict of Boxes (uint8 images and the float vector)."""
 import numpy as np
 
 from .env import Env
+from .spaces import Dict
 
 _class = None
 
@@ -19,6 +21,14 @@ def gymnasium_env_class():
     import gymnasium
     from gymnasium import spaces
 
+    def convert(space):
+        if isinstance(space, Dict):
+            return spaces.Dict({name: convert(s) for name, s in space.items()})
+        return spaces.Box(space.low, space.high, dtype=space.dtype)
+
+    def copy(obs):
+        return {k: v.copy() for k, v in obs.items()} if isinstance(obs, dict) else obs.copy()
+
     class GymnasiumEnv(gymnasium.Env):
         metadata = dict(Env.metadata)
 
@@ -26,7 +36,7 @@ def gymnasium_env_class():
             self._env = Env(render_mode=render_mode, **kwargs)
             self.render_mode = render_mode
             o, a = self._env.observation_space, self._env.action_space
-            self.observation_space = spaces.Box(o.low, o.high, dtype=np.float32)
+            self.observation_space = convert(o)
             self.action_space = spaces.Box(a.low, a.high, dtype=np.float32)
 
         @property
@@ -36,11 +46,11 @@ def gymnasium_env_class():
         def reset(self, *, seed=None, options=None):
             super().reset(seed=seed)
             obs, info = self._env.reset(seed=seed, options=options)
-            return obs.copy(), info
+            return copy(obs), info
 
         def step(self, action):
             obs, reward, terminated, truncated, info = self._env.step(action)
-            return obs.copy(), reward, terminated, truncated, info
+            return copy(obs), reward, terminated, truncated, info
 
         def render(self):
             return self._env.render().copy()

@@ -40,3 +40,42 @@ class Box:
 
     def __repr__(self):
         return 'Box(%s, %s, %s, %s)' % (self.low.min(), self.high.max(), self.shape, self.dtype)
+
+
+class Dict:
+    """A dictionary of named spaces (the part of gymnasium.spaces.Dict that agents use): camera
+    observations are {'left', 'center', 'right', 'measurements'}."""
+
+    def __init__(self, spaces, seed=None):
+        self.spaces = dict(spaces)
+        self.shape = None
+        self.dtype = None
+        self.seed(seed)
+
+    def seed(self, seed=None):
+        """Reseeds every subspace (subspace k with seed + k when seed is given)."""
+        for k, space in enumerate(self.spaces.values()):
+            space.seed(None if seed is None else seed + k)
+        return [seed]
+
+    def sample(self):
+        return {name: space.sample() for name, space in self.spaces.items()}
+
+    def contains(self, x):
+        return (isinstance(x, dict) and x.keys() == self.spaces.keys() and
+                all(space.contains(x[name]) for name, space in self.spaces.items()))
+
+    def __contains__(self, x):
+        return self.contains(x)
+
+    def __getitem__(self, name):
+        return self.spaces[name]
+
+    def keys(self):
+        return self.spaces.keys()
+
+    def items(self):
+        return self.spaces.items()
+
+    def __repr__(self):
+        return 'Dict(%s)' % ', '.join('%r: %r' % kv for kv in self.spaces.items())

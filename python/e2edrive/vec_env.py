@@ -10,12 +10,16 @@ the returned obs row is the new episode's first observation, terminated/truncate
 old one ended, infos['final_observation'][i] holds its last observation and
 infos['_final_observation'][i] is True for those rows. reset(seed=s) seeds world i with s + i.
 The returned arrays are the VecEnv's own buffers (zero-copy), overwritten by the next call.
+
+VecEnv(n, cameras=True) renders every world's cameras in the same native call, each world's
+renderer on its own thread: obs is then {'left', 'center', 'right'} of (n, H, W, 3) uint8 plus
+'measurements' (n, OBS_SIZE), and infos['final_observation'] a dict of the same form.
 """
 import ctypes as C
 
 import numpy as np
 
-from . import _capi
+from . import _capi, camera_obs
 from .env import ACTION_HIGH, ACTION_LOW, OBS_SIZE, observation_bounds
 from .errors import check
 from .spaces import Box
@@ -28,12 +32,15 @@ assert CONTROL_DTYPE.itemsize == C.sizeof(_capi.Control)
 
 
 class VecEnv:
-    def __init__(self, n, town='town2', seed=0, threads=0, **world_params):
+    def __init__(self, n, town='town2', seed=0, threads=0, cameras=False, **world_params):
         if int(n) < 1:
             raise ValueError('n must be at least 1, got %r' % (n,))
         self.num_envs = int(n)
         self._threads = int(threads)
+        count = camera_obs.camera_count(cameras)
         self._kwargs = dict(world_params, town=town)
+        if count:
+            self._kwargs['cameras'] = count
         make_params(**self._kwargs)
         self._seed = int(seed)
         self._worlds = [World() for _ in range(self.num_envs)]
@@ -64,6 +71,20 @@ class VecEnv:
         p.terminated = ptr(self._term, C.c_uint8)
         p.truncated = ptr(self._trunc, C.c_uint8)
         p.ended = ptr(self._ended, C.c_uint8)
+        self._images = None
+        if count:
+            shape = camera_obs.frame_shape(count, self._kwargs)
+            self._images = np.zeros((self.num_envs,) + shape, dtype=np.uint8)
+            self._final_images = np.zeros_like(self._images)
+            p.images = ptr(self._images, C.c_uint8)
+            p.final_images = ptr(self._final_images, C.c_uint8)
+            p.image_bytes = self._images[0].nbytes
+            self.single_observation_space = camera_obs.observation_space(
+                count, shape[1], shape[2], self.single_observation_space)
+            self.observation_space = camera_obs.batched_space(self.single_observation_space, n)
+            self._camera_obs = camera_obs.observation(self._images, self._obs, batched=True)
+            self._final_obs = camera_obs.observation(self._final_images, self._final,
+                                                     batched=True)
         self._params = p
         self._closed = False
 
@@ -74,12 +95,21 @@ class VecEnv:
             self._seed = int(seed)
         kwargs = dict(self._kwargs)
         if options:
+            camera_obs.check_options(options)
             kwargs.update(options)
         fp = C.POINTER(C.c_float)
         for i, w in enumerate(self._worlds):
             w.reset(seed=self._seed + i, **kwargs)
             check(w._lib.e2e_world_observation(w, self._obs[i].ctypes.data_as(fp), OBS_SIZE, None))
-        return self._obs, {'seed': [self._seed + i for i in range(self.num_envs)]}
+            if self._images is not None:
+                w.render_begin()
+        if self._images is not None:
+            for i, w in enumerate(self._worlds):
+                w.render_finish(self._images[i])
+        return self._observation(), {'seed': [self._seed + i for i in range(self.num_envs)]}
+
+    def _observation(self):
+        return self._obs if self._images is None else self._camera_obs
 
     def step(self, actions):
         """actions: (n, 3) of [steer, throttle, brake]; NaN is E2EError naming the world and
@@ -101,9 +131,10 @@ class VecEnv:
         lib = self._worlds[0]._lib
         check(lib.e2e_world_step_many(self._ptrs, controls, self.num_envs, C.byref(self._params)))
         ended = self._ended.astype(bool)
-        infos = {'final_observation': self._final, '_final_observation': ended}
-        return (self._obs, self._rewards, self._term.astype(bool), self._trunc.astype(bool),
-                infos)
+        final = self._final if self._images is None else self._final_obs
+        infos = {'final_observation': final, '_final_observation': ended}
+        return (self._observation(), self._rewards, self._term.astype(bool),
+                self._trunc.astype(bool), infos)
 
     @property
     def worlds(self):

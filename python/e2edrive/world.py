@@ -32,7 +32,11 @@ _PARAM_FIELDS = {
     'time_limit_s': float, 'stuck_after_s': float, 'end_on_collision': bool,
     'control_dt': float, 'physics_substeps': int, 'penalty_minor': float,
     'penalty_moderate': float, 'penalty_severe': float, 'penalty_catastrophic': float,
+    'cameras': int, 'camera_width': int, 'camera_height': int, 'camera_fov_deg': float,
+    'egl_device': int,
 }
+# Camera names of a frame by camera count (e2e_render.h).
+CAMERA_NAMES = {1: ('center',), 3: ('left', 'center', 'right')}
 
 
 def _struct(cls):
@@ -224,3 +228,49 @@ class World(Handle):
         ptr, cap = buf
         check(self._lib.e2e_world_draw_topdown(self, float(pixels_per_m), ptr, cap, None, None,
                                                 None))
+
+    # ---- cameras (e2e_render.h): worlds reset with cameras=1 or 3 ----
+
+    def camera_layout(self):
+        """(count, height, width) of the world's cameras; count 0 without cameras."""
+        n, h, w = C.c_int32(), C.c_int32(), C.c_int32()
+        check(self._lib.e2e_world_camera_layout(self, C.byref(n), C.byref(h), C.byref(w), None))
+        return n.value, h.value, w.value
+
+    def render_begin(self):
+        """Begins a frame of the state now (at most MAX_FRAMES_IN_FLIGHT begun, unfinished)."""
+        check(self._lib.e2e_world_render_begin(self))
+
+    def render_finish(self, out):
+        """Waits for the oldest begun frame and writes it into `out`, a C-contiguous uint8 numpy
+        array of count x height x width x 3."""
+        check(self._lib.e2e_world_render_finish(self, out.ctypes.data_as(C.POINTER(C.c_uint8)),
+                                                 out.nbytes, None))
+
+    def frames_in_flight(self):
+        n = C.c_int32()
+        check(self._lib.e2e_world_render_frames_in_flight(self, C.byref(n)))
+        return n.value
+
+    def render_chase(self, out):
+        """A chase-camera picture into `out`, a C-contiguous (height, width, 3) uint8 array."""
+        h, w = out.shape[0], out.shape[1]
+        check(self._lib.e2e_world_render_chase(self, w, h,
+                                                out.ctypes.data_as(C.POINTER(C.c_uint8)),
+                                                out.nbytes, None))
+
+    def set_render_pose(self, pose):
+        """Pictures show the ego at pose (x, y, yaw) while it stays where it is; None: off."""
+        if pose is None:
+            check(self._lib.e2e_world_set_render_pose(self, 0, 0.0, 0.0, 0.0))
+        else:
+            x, y, yaw = (float(v) for v in pose)
+            check(self._lib.e2e_world_set_render_pose(self, 1, x, y, yaw))
+
+    def render_device(self):
+        """The EGL device and OpenGL renderer the cameras use."""
+        n = C.c_size_t()
+        check(self._lib.e2e_world_render_device(self, None, 0, C.byref(n)))
+        buf = C.create_string_buffer(n.value)
+        check(self._lib.e2e_world_render_device(self, buf, n.value, C.byref(n)))
+        return buf.value.decode()
