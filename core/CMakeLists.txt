@@ -28,4 +28,5 @@ set_source_files_properties(nn/kernels/gemm_avx512.cpp PROPERTIES
 e2e_layer(world INCLUDES ${BULLET_INCLUDE_DIRS} DEPS e2e_map ${BULLET_LIBRARIES})
 e2e_layer(render DEPS e2e_world OpenGL::EGL OpenGL::OpenGL)
 e2e_layer(agents DEPS e2e_world e2e_nn)
+e2e_layer(data DEPS e2e_agents e2e_render opencv_imgcodecs OpenMP::OpenMP_CXX)
 e2e_layer(eval DEPS e2e_agents e2e_render opencv_videoio)

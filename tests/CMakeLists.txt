@@ -24,6 +24,7 @@ e2e_test_layer(nn e2e_nn)
 e2e_test_layer(world e2e_world)
 e2e_test_layer(render e2e_render)
 e2e_test_layer(agents e2e_agents)
+e2e_test_layer(dataset e2e_data)
 e2e_test_layer(eval e2e_eval)
 e2e_test_layer(capi e2edrive)
 

@@ -34,6 +34,8 @@ def declare(lib):
     _declare_model(lib)
     # ---- world (e2e_world.h) ----
     _declare_world(lib)
+    # ---- data (e2e_data.h) ----
+    _declare_data(lib)
     # ---- eval (e2e_eval.h) ----
     _declare_eval(lib)
     # ---- render (e2e_render.h) ----
@@ -404,3 +406,89 @@ def _declare_eval(lib):
     _fn(lib, 'e2e_eval_get_summary', c_status, VP, P(EvalSummary))
     # e2e_status_t e2e_eval_get_run(const e2e_eval_t* eval, int32_t index, e2e_eval_run_result_t* out);
     _fn(lib, 'e2e_eval_get_run', c_status, VP, C.c_int32, P(EvalRunResult))
+
+
+# ---- data (e2e_data.h) ----
+class CollectParams(C.Structure):
+    # typedef struct e2e_collect_params {...} e2e_collect_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('town', C.c_char_p), ('observations', C.c_int64),
+                ('weathers', C.c_char_p), ('vehicles', C.c_char_p), ('noise_share', C.c_double),
+                ('recovery_share', C.c_double), ('seed', C.c_uint64),
+                ('frame_stride', C.c_int32), ('episode_frames', C.c_int32),
+                ('route_length_m', C.c_double), ('out', C.c_char_p), ('jobs', C.c_int32),
+                ('png_threads', C.c_int32), ('png_compression', C.c_int32),
+                ('shadow_map_size', C.c_int32), ('progress', PROGRESS_FN),
+                ('progress_user', C.c_void_p)]
+
+
+class CollectResult(C.Structure):
+    # typedef struct e2e_collect_result {...} e2e_collect_result_t;
+    _fields_ = [('struct_size', C.c_uint32), ('episodes', C.c_int32),
+                ('observations', C.c_int64), ('recorded_episodes', C.c_int32),
+                ('recorded_observations', C.c_int64), ('kept_episodes', C.c_int32),
+                ('removed_temporaries', C.c_int32), ('elapsed_s', C.c_double),
+                ('observations_per_s', C.c_double)]
+
+
+class DataReadParams(C.Structure):
+    # typedef struct e2e_data_read_params {...} e2e_data_read_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('skip_bad', C.c_int32),
+                ('check_images', C.c_int32), ('steer_bins', C.c_int32), ('threads', C.c_int32)]
+
+
+class PrepareParams(C.Structure):
+    # typedef struct e2e_prepare_params {...} e2e_prepare_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('out', C.c_char_p), ('side_cameras', C.c_int32),
+                ('side_steer_shift', C.c_double), ('augment', C.c_int32),
+                ('include_noisy', C.c_int32), ('small_steer', C.c_double),
+                ('small_steer_keep', C.c_double), ('large_steer', C.c_double),
+                ('large_steer_copies', C.c_int32), ('balance_hlc', C.c_int32),
+                ('stationary_keep', C.c_double), ('train_share', C.c_double),
+                ('sequence_length', C.c_int32), ('sequence_interval', C.c_int32),
+                ('seed', C.c_uint64), ('skip_bad', C.c_int32), ('threads', C.c_int32)]
+
+
+class DatasetParams(C.Structure):
+    # typedef struct e2e_dataset_params {...} e2e_dataset_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('split', C.c_char_p), ('sequences', C.c_int32),
+                ('batch_size', C.c_int32), ('shuffle', C.c_int32), ('seed', C.c_uint64),
+                ('threads', C.c_int32), ('prefetch', C.c_int32)]
+
+
+class DatasetInfo(C.Structure):
+    # typedef struct e2e_dataset_info {...} e2e_dataset_info_t;
+    _fields_ = [('struct_size', C.c_uint32), ('items', C.c_int64), ('steps', C.c_int32),
+                ('height', C.c_int32), ('width', C.c_int32), ('channels', C.c_int32),
+                ('measurements', C.c_int32), ('targets', C.c_int32), ('batch_size', C.c_int32)]
+
+
+def _declare_data(lib):
+    P, VP, S, CP = C.POINTER, C.c_void_p, C.c_size_t, C.c_char_p
+    # e2e_status_t e2e_collect_default_params(e2e_collect_params_t* params);
+    _fn(lib, 'e2e_collect_default_params', c_status, P(CollectParams))
+    # e2e_status_t e2e_collect_run(const e2e_collect_params_t* params, e2e_collect_result_t* out);
+    _fn(lib, 'e2e_collect_run', c_status, P(CollectParams), P(CollectResult))
+    # e2e_status_t e2e_data_read_default_params(e2e_data_read_params_t* params);
+    _fn(lib, 'e2e_data_read_default_params', c_status, P(DataReadParams))
+    # e2e_status_t e2e_data_stats(const char* recording_dir, const e2e_data_read_params_t* params,
+    #                             char* json, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_data_stats', c_status, CP, P(DataReadParams), CP, S, P(S))
+    # e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params);
+    _fn(lib, 'e2e_prepare_default_params', c_status, P(PrepareParams))
+    # e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepare_params_t* params,
+    #                              char* json, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_prepare_run', c_status, CP, P(PrepareParams), CP, S, P(S))
+    # e2e_status_t e2e_dataset_default_params(e2e_dataset_params_t* params);
+    _fn(lib, 'e2e_dataset_default_params', c_status, P(DatasetParams))
+    # e2e_status_t e2e_dataset_open(const char* set_dir, const e2e_dataset_params_t* params,
+    #                               e2e_dataset_t** out);
+    _fn(lib, 'e2e_dataset_open', c_status, CP, P(DatasetParams), P(VP))
+    # e2e_status_t e2e_dataset_destroy(e2e_dataset_t* dataset);
+    _fn(lib, 'e2e_dataset_destroy', c_status, VP)
+    # e2e_status_t e2e_dataset_get_info(const e2e_dataset_t* dataset, e2e_dataset_info_t* out);
+    _fn(lib, 'e2e_dataset_get_info', c_status, VP, P(DatasetInfo))
+    # e2e_status_t e2e_dataset_next(e2e_dataset_t* dataset, uint8_t* images, size_t images_bytes,
+    #     float* measurements, size_t measurements_count, int32_t* hlc, size_t hlc_count,
+    #     float* targets, size_t targets_count, int32_t* count, int32_t* epoch);
+    _fn(lib, 'e2e_dataset_next', c_status, VP, VP, S, VP, S, VP, S, VP, S, P(C.c_int32),
+        P(C.c_int32))

@@ -1,0 +1,140 @@
+/* Driving data: collection campaigns (expert episodes recorded with three cameras), statistics of a
+ * recording, preparation of a training set (paper section 4.2) and a batch reader for training.
+ *
+ * A recording is a folder of episodes DIR/epNNNNN/{log.csv, meta.json, images/...}; a training set
+ * is an index (SET/set.json, samples.csv, sequences.csv) that points at a recording's images. */
+#ifndef E2E_E2E_DATA_H
+#define E2E_E2E_DATA_H
+
+#include "e2e/e2e_base.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct e2e_collect_params {
+  uint32_t struct_size;
+  const char* town;         /* default "town1" */
+  int64_t observations;     /* recorded frames in all; default 1000 */
+  const char* weathers;     /* comma-separated; NULL or "": the paper's four */
+  const char* vehicles;     /* comma-separated traffic settings; NULL or "": "0,20" */
+  double noise_share;       /* of the episodes; default 0.2 */
+  double recovery_share;    /* of the episodes; default 0.2 */
+  uint64_t seed;            /* default 0 */
+  int32_t frame_stride;     /* world steps (0.05 s) per recorded frame; default 1 */
+  int32_t episode_frames;   /* recorded frames per episode at most; default 400 */
+  double route_length_m;    /* random route length; 0 (default): fitted to episode_frames */
+  const char* out;          /* the recording folder (required) */
+  int32_t jobs;             /* parallel workers; 0 (default): all cores */
+  int32_t png_threads;      /* PNG encoders; 0 (default): as many as jobs */
+  int32_t png_compression;  /* zlib level 0..9; default 1 */
+  int32_t shadow_map_size;  /* -1 (default): the renderer's; 0: no shadows */
+  e2e_progress_fn progress; /* optional; stage "collect", done/total in observations */
+  void* progress_user;
+} e2e_collect_params_t;
+
+typedef struct e2e_collect_result {
+  uint32_t struct_size;
+  int32_t episodes;              /* complete episodes in the folder */
+  int64_t observations;          /* their frames */
+  int32_t recorded_episodes;     /* by this call */
+  int64_t recorded_observations; /* by this call */
+  int32_t kept_episodes;         /* found complete and kept (a resumed campaign) */
+  int32_t removed_temporaries;   /* stale temporary episode folders deleted */
+  double elapsed_s;
+  double observations_per_s; /* recorded_observations / elapsed_s */
+} e2e_collect_result_t;
+
+E2E_API e2e_status_t e2e_collect_default_params(e2e_collect_params_t* params);
+/* Records (or resumes) a campaign; blocking. A folder that holds a campaign with other settings:
+ * E2E_ERR_INVALID_ARG; a cancel from the callback: E2E_ERR_BAD_STATE "cancelled" (complete
+ * episodes stay, the ones in flight are removed). */
+E2E_API e2e_status_t e2e_collect_run(const e2e_collect_params_t* params, e2e_collect_result_t* out);
+
+typedef struct e2e_data_read_params {
+  uint32_t struct_size;
+  int32_t skip_bad;     /* default 0: bad data is an error naming file and line */
+  int32_t check_images; /* default 0 for stats; check every image is there and whole */
+  int32_t steer_bins;   /* steering histogram bins over [-1, 1]; default 20 */
+  int32_t threads;      /* 0 (default): all cores */
+} e2e_data_read_params_t;
+
+E2E_API e2e_status_t e2e_data_read_default_params(e2e_data_read_params_t* params);
+/* Statistics of a recording as JSON (see docs/DATA.md) into a caller buffer with the size query
+ * convention (json NULL: *needed gets the size). Bad data: E2E_ERR_IO / E2E_ERR_FORMAT naming the
+ * file and line, or counted under "skipped" with skip_bad. */
+E2E_API e2e_status_t e2e_data_stats(const char* recording_dir, const e2e_data_read_params_t* params,
+                                    char* json, size_t cap, size_t* needed);
+
+typedef struct e2e_prepare_params {
+  uint32_t struct_size;
+  const char* out;            /* the training set folder (required) */
+  int32_t side_cameras;       /* default 1: left/right samples with shifted steering */
+  double side_steer_shift;    /* default 0.1: left +shift, right -shift */
+  int32_t augment;            /* default 1: one augmented copy per sample */
+  int32_t include_noisy;      /* default 0: frames under noise are left out */
+  double small_steer;         /* |steer| below this is "small"; default 0.05 */
+  double small_steer_keep;    /* share of small-steer samples kept; default 0.3 */
+  double large_steer;         /* |steer| above this is "large"; default 0.2 */
+  int32_t large_steer_copies; /* extra copies of each large-steer sample; default 1 */
+  int32_t balance_hlc;        /* default 1: junction HLCs downsampled to the rarest one */
+  double stationary_keep;     /* share of stationary samples kept; default 0.2 */
+  double train_share;         /* of the episodes; default 0.7 */
+  int32_t sequence_length;    /* CNN-LSTM; default 5 */
+  int32_t sequence_interval;  /* frames between steps; default 3 */
+  uint64_t seed;              /* default 0 */
+  int32_t skip_bad;           /* default 0 */
+  int32_t threads;            /* 0 (default): all cores */
+} e2e_prepare_params_t;
+
+E2E_API e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params);
+/* Makes the training set; its summary {"train_samples", "val_samples", "train_sequences",
+ * "val_sequences", ...} as JSON into json (size query convention), also in SET/set.json. */
+E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepare_params_t* params,
+                                     char* json, size_t cap, size_t* needed);
+
+/* A reader of a training set's split: shuffled batches of decoded (and augmented) images with
+ * their inputs and targets, decoded on threads ahead of the caller. */
+typedef struct e2e_dataset e2e_dataset_t;
+
+typedef struct e2e_dataset_params {
+  uint32_t struct_size;
+  const char* split;  /* "train" (default) or "val" */
+  int32_t sequences;  /* default 0: single samples; 1: CNN-LSTM sequences */
+  int32_t batch_size; /* default 32 */
+  int32_t shuffle;    /* default 1; reshuffled every epoch */
+  uint64_t seed;      /* default 0 */
+  int32_t threads;    /* decoders; 0 (default): all cores */
+  int32_t prefetch;   /* batches decoded ahead; default 2 */
+} e2e_dataset_params_t;
+
+typedef struct e2e_dataset_info {
+  uint32_t struct_size;
+  int64_t items; /* samples or sequences in the split */
+  int32_t steps; /* images per item: 1, or the sequence length */
+  int32_t height, width, channels;
+  int32_t measurements; /* per image: speed/100, speed_limit/100, red light (0/1) */
+  int32_t targets;      /* per item: steer, throttle, brake */
+  int32_t batch_size;
+} e2e_dataset_info_t;
+
+E2E_API e2e_status_t e2e_dataset_default_params(e2e_dataset_params_t* params);
+E2E_API e2e_status_t e2e_dataset_open(const char* set_dir, const e2e_dataset_params_t* params,
+                                      e2e_dataset_t** out);
+E2E_API e2e_status_t e2e_dataset_destroy(e2e_dataset_t* dataset);
+E2E_API e2e_status_t e2e_dataset_get_info(const e2e_dataset_t* dataset, e2e_dataset_info_t* out);
+/* The next batch, in caller buffers sized for batch_size items: images batch x steps x H x W x 3
+ * uint8 (RGB), measurements batch x steps x 3 float, hlc batch x steps int32, targets batch x 3
+ * float. *count gets the items filled (fewer than batch_size at the end of an epoch), *epoch the
+ * epoch they belong to (from 0). A missing or corrupt image: E2E_ERR_IO / E2E_ERR_FORMAT naming it.
+ */
+E2E_API e2e_status_t e2e_dataset_next(e2e_dataset_t* dataset, uint8_t* images, size_t images_bytes,
+                                      float* measurements, size_t measurements_count, int32_t* hlc,
+                                      size_t hlc_count, float* targets, size_t targets_count,
+                                      int32_t* count, int32_t* epoch);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

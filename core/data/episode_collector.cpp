@@ -1,0 +1,112 @@
+#include "core/data/episode_collector.hpp"
+
+#include <cmath>
+#include <span>
+
+#include "core/agents/expert_driver.hpp"
+#include "core/data/episode_recorder.hpp"
+
+namespace e2e::data {
+namespace {
+
+// A disturbed start counts as recovered once the car is back near its lane centre and heading.
+constexpr double kRecoveredOffsetM = 0.3;
+constexpr double kRecoveredHeadingRad = 5.0 * 3.14159265358979323846 / 180.0;
+
+const char* end_name(const world::World& w, bool budget_reached) {
+  if (!w.done() && budget_reached) return "frame_budget";
+  return world::episode_status_name(w.status());
+}
+
+LogRow log_row(const world::Measurements& m, const world::World& w, const agents::ExpertStep& step,
+               bool recovering) {
+  LogRow r;
+  r.frame = static_cast<std::int64_t>(m.step);
+  r.time_s = m.time_s;
+  r.town = w.config().town;
+  r.weather = w.config().weather;
+  r.steer = step.expert.steer;
+  r.throttle = step.expert.throttle;
+  r.brake = step.expert.brake;
+  r.speed_kmh = m.speed_kmh;
+  r.speed_limit_kmh = m.speed_limit_kmh;
+  r.traffic_light = static_cast<int>(m.light);
+  r.hlc = static_cast<int>(m.command);
+  r.noise_active = step.noisy;
+  r.recovery = recovering;
+  r.x = m.pose.position.x;
+  r.y = m.pose.position.y;
+  r.yaw = m.pose.yaw;
+  r.lane_offset_m = m.lane_offset_m;
+  r.route_progress = m.route_progress;
+  return r;
+}
+
+}  // namespace
+
+EpisodeCollector::EpisodeCollector(const CampaignConfig& config, PngWriteQueue& writer)
+    : config_(config), writer_(writer) {}
+
+EpisodeCollector::~EpisodeCollector() = default;
+
+EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atomic<bool>& stop,
+                                        std::atomic<std::int64_t>& counter) {
+  world_.reset(plan.episode);
+  if (!renderer_) {
+    render::RendererOptions options;
+    if (config_.shadow_map_size >= 0) options.shadow_map_size = config_.shadow_map_size;
+    renderer_ = std::make_unique<render::Renderer>(world_.network(), world_.scene(), options);
+    for (std::size_t c = 0; c < renderer_->cameras().size(); ++c)
+      images_.emplace_back(renderer_->image_bytes(c));
+  }
+  renderer_->set_weather(world_.weather());
+
+  agents::NoiseParams noise;
+  noise.enabled = plan.noise;
+  agents::ExpertDriver expert({}, noise);
+  expert.reset(world_, plan.episode.seed ^ 0x6E6F697365ull);
+
+  std::vector<std::span<std::uint8_t>> spans;
+  for (auto& image : images_) spans.emplace_back(image);
+  EpisodeRecorder recorder(config_.out, plan.name, renderer_->cameras(), writer_);
+
+  bool recovering = plan.recovery;
+  std::uint64_t step = 0;
+  while (!world_.done() && recorder.frames() < plan.frame_budget) {
+    if (stop.load(std::memory_order_relaxed)) return {false, recorder.frames()};
+    const world::Measurements m = world_.measurements();
+    if (recovering && m.on_lane && std::abs(m.lane_offset_m) < kRecoveredOffsetM &&
+        std::abs(m.heading_error_rad) < kRecoveredHeadingRad)
+      recovering = false;
+    if (step % static_cast<std::uint64_t>(config_.frame_stride) == 0) {
+      world_.snapshot(snapshot_);
+      renderer_->begin_frame(snapshot_);
+      const agents::ExpertStep s = expert.step(world_);
+      renderer_->finish_frame(spans);
+      recorder.add_frame(log_row(m, world_, s, recovering), spans);
+      counter.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      expert.step(world_);
+    }
+    ++step;
+  }
+
+  EpisodeMeta meta;
+  meta.seed = plan.episode.seed;
+  meta.campaign_seed = config_.seed;
+  meta.index = plan.index;
+  meta.town = plan.episode.town;
+  meta.weather = plan.episode.weather;
+  meta.vehicles = plan.episode.vehicles;
+  meta.noise = plan.noise;
+  meta.recovery = plan.recovery ? "random" : "none";
+  meta.frame_stride = config_.frame_stride;
+  meta.control_dt = plan.episode.control_dt;
+  meta.cameras = renderer_->cameras();
+  meta.software_version = config_.software_version;
+  meta.end = end_name(world_, recorder.frames() >= plan.frame_budget);
+  recorder.commit(meta);
+  return {true, recorder.frames()};
+}
+
+}  // namespace e2e::data

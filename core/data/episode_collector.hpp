@@ -1,0 +1,43 @@
+#pragma once
+// One collection worker's tools: its own World and (once the town is known) its own Renderer with
+// its own EGL context, and the loop that drives the expert through a planned episode and records
+// every frame_stride-th step. The camera frame of a step is rendered while the world computes that
+// step, and PNG encoding runs on the shared writer's threads.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/data/campaign_config.hpp"
+#include "core/data/png_write_queue.hpp"
+#include "core/render/renderer.hpp"
+#include "core/world/world.hpp"
+
+namespace e2e::data {
+
+struct EpisodeOutcome {
+  bool complete = false;
+  std::int64_t frames = 0;  // recorded (and counted)
+};
+
+class EpisodeCollector {
+ public:
+  EpisodeCollector(const CampaignConfig& config, PngWriteQueue& writer);
+  ~EpisodeCollector();
+
+  // Records the episode into config.out/<plan.name>; `counter` grows by one per recorded frame
+  // (for progress). Incomplete when `stop` was raised before the end: nothing of the episode is
+  // left on disk then.
+  EpisodeOutcome record(const EpisodePlan& plan, const std::atomic<bool>& stop,
+                        std::atomic<std::int64_t>& counter);
+
+ private:
+  const CampaignConfig& config_;
+  PngWriteQueue& writer_;
+  world::World world_;
+  std::unique_ptr<render::Renderer> renderer_;
+  world::WorldSnapshot snapshot_;
+  std::vector<std::vector<std::uint8_t>> images_;
+};
+
+}  // namespace e2e::data

@@ -1,0 +1,99 @@
+#include "core/data/png_write_queue.hpp"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/base/error.hpp"
+
+namespace e2e::data {
+
+struct PngWriteQueue::Group {
+  std::size_t pending = 0;
+  std::string first_error;
+};
+
+PngWriteQueue::PngWriteQueue(int threads, int compression, std::size_t max_pending)
+    : compression_(compression), max_pending_(max_pending) {
+  require(threads >= 1, "png writer: threads must be at least 1");
+  require(compression >= 0 && compression <= 9, "png writer: compression must be 0..9");
+  require(max_pending >= 1, "png writer: max_pending must be at least 1");
+  for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { run(); });
+}
+
+PngWriteQueue::~PngWriteQueue() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  has_job_.notify_all();
+  for (std::thread& t : threads_) t.join();
+}
+
+std::shared_ptr<PngWriteQueue::Group> PngWriteQueue::new_group() {
+  return std::make_shared<Group>();
+}
+
+void PngWriteQueue::submit(const std::shared_ptr<Group>& group, std::string path,
+                           std::span<const std::uint8_t> rgb, int width, int height) {
+  std::unique_lock lock(mutex_);
+  has_room_.wait(lock, [&] { return jobs_.size() < max_pending_; });
+  Job job{group, std::move(path), {}, width, height};
+  if (!spare_buffers_.empty()) {
+    job.rgb = std::move(spare_buffers_.back());
+    spare_buffers_.pop_back();
+  }
+  job.rgb.assign(rgb.begin(), rgb.end());
+  ++group->pending;
+  jobs_.push_back(std::move(job));
+  lock.unlock();
+  has_job_.notify_one();
+}
+
+void PngWriteQueue::wait(const std::shared_ptr<Group>& group) {
+  std::unique_lock lock(mutex_);
+  job_done_.wait(lock, [&] { return group->pending == 0; });
+  if (!group->first_error.empty()) fail(ErrorCode::kIo, group->first_error);
+}
+
+void PngWriteQueue::write(Job& job) {
+  cv::Mat rgb(job.height, job.width, CV_8UC3, job.rgb.data());
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, compression_};
+  bool ok = false;
+  std::string why;
+  try {
+    ok = cv::imwrite(job.path, bgr, params);
+  } catch (const cv::Exception& e) {
+    why = std::string(": ") + e.what();
+  }
+  if (!ok) {
+    std::lock_guard lock(mutex_);
+    if (job.group->first_error.empty())
+      job.group->first_error = job.path + ": cannot write the PNG" + why;
+  }
+}
+
+void PngWriteQueue::run() {
+  while (true) {
+    Job job;
+    {
+      std::unique_lock lock(mutex_);
+      has_job_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
+      if (jobs_.empty()) return;
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+    }
+    has_room_.notify_one();
+    write(job);
+    {
+      std::lock_guard lock(mutex_);
+      --job.group->pending;
+      spare_buffers_.push_back(std::move(job.rgb));
+    }
+    job_done_.notify_all();
+  }
+}
+
+}  // namespace e2e::data

@@ -1,0 +1,285 @@
+#include "core/data/prepare.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+
+#include "core/base/atomic_file.hpp"
+#include "core/base/error.hpp"
+#include "core/data/augmentation.hpp"
+#include "core/data/json_text.hpp"
+#include "core/data/recording_stats.hpp"
+#include "core/data/training_index.hpp"
+#include "core/map/seeded_random.hpp"
+
+namespace e2e::data {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Salts that keep the decisions of different steps independent.
+enum Purpose : std::uint64_t {
+  kSplit = 1,
+  kStationary = 2,
+  kSmallSteer = 3,
+  kHlcOrder = 4,
+  kAugmentKind = 5,
+};
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  map::SeededRandom r(h ^ (v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2)));
+  return r.next();
+}
+
+// A random value fixed by the seed, the purpose and the item's identity.
+std::uint64_t item_hash(std::uint64_t seed, Purpose purpose, const IndexItem& it,
+                        std::uint64_t copy) {
+  std::uint64_t h = mix(seed, purpose);
+  h = mix(h, static_cast<std::uint64_t>(it.episode));
+  h = mix(h, it.rows.back());
+  h = mix(h, static_cast<std::uint64_t>(it.camera));
+  h = mix(h, copy);
+  return h;
+}
+double unit(std::uint64_t h) {
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+void validate(const PrepareOptions& o) {
+  require(!o.out.empty(), "prepare: out (the training set folder) is empty");
+  require(std::isfinite(o.side_steer_shift) && std::abs(o.side_steer_shift) <= 1,
+          "prepare: side steer shift must be in -1..1");
+  require(o.small_steer >= 0 && o.small_steer <= 1, "prepare: small steer must be in 0..1");
+  require(o.small_steer_keep >= 0 && o.small_steer_keep <= 1,
+          "prepare: small steer keep must be in 0..1");
+  require(o.large_steer >= 0 && o.large_steer <= 1, "prepare: large steer must be in 0..1");
+  require(o.large_steer_copies >= 0 && o.large_steer_copies <= 10,
+          "prepare: large steer copies must be 0..10");
+  require(o.stationary_keep >= 0 && o.stationary_keep <= 1,
+          "prepare: stationary keep must be in 0..1");
+  require(o.train_share > 0 && o.train_share <= 1, "prepare: train share must be in (0, 1]");
+  require(o.sequence_length >= 1 && o.sequence_length <= 64,
+          "prepare: sequence length must be 1..64");
+  require(o.sequence_interval >= 1 && o.sequence_interval <= 100,
+          "prepare: sequence interval must be 1..100");
+}
+
+// Which episodes train: a seeded shuffle, the first train_share of them (at least one of each
+// split when there are two or more episodes).
+std::vector<bool> split_episodes(std::size_t n, const PrepareOptions& o) {
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  map::SeededRandom r(mix(o.seed, kSplit));
+  for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[r.index(i)]);
+  std::size_t train =
+      static_cast<std::size_t>(std::llround(o.train_share * static_cast<double>(n)));
+  if (n >= 2) train = std::clamp<std::size_t>(train, 1, o.train_share < 1 ? n - 1 : n);
+  std::vector<bool> is_train(n, false);
+  for (std::size_t k = 0; k < train && k < n; ++k) is_train[order[k]] = true;
+  return is_train;
+}
+
+int camera_index(const EpisodeMeta& meta, std::string_view name) {
+  for (std::size_t c = 0; c < meta.cameras.size(); ++c)
+    if (meta.cameras[c].name == name) return static_cast<int>(c);
+  return -1;
+}
+
+// Step 1-2 (and the windows of step 8): the camera items of every usable target frame.
+std::vector<IndexItem> camera_items(const std::vector<EpisodeRecord>& episodes,
+                                    const std::vector<bool>& is_train, const PrepareOptions& o,
+                                    int length) {
+  std::vector<IndexItem> items;
+  const std::size_t span = static_cast<std::size_t>((length - 1) * o.sequence_interval);
+  for (std::size_t e = 0; e < episodes.size(); ++e) {
+    const EpisodeRecord& ep = episodes[e];
+    const int centre = camera_index(ep.meta, "center");
+    if (centre < 0) fail(ErrorCode::kFormat, ep.dir + "/meta.json: no camera named center");
+    std::vector<std::pair<int, double>> cams{{centre, 0.0}};
+    if (o.side_cameras) {
+      const int left = camera_index(ep.meta, "left"), right = camera_index(ep.meta, "right");
+      if (left >= 0) cams.emplace_back(left, o.side_steer_shift);
+      if (right >= 0) cams.emplace_back(right, -o.side_steer_shift);
+    }
+    const std::int64_t frame_step =
+        static_cast<std::int64_t>(o.sequence_interval) * ep.meta.frame_stride;
+    for (std::size_t t = span; t < ep.rows.size(); ++t) {
+      const LogRow& target = ep.rows[t];
+      if (target.noise_active && !o.include_noisy) continue;
+      std::vector<std::size_t> rows;
+      bool spaced = true;
+      for (int k = length - 1; k >= 0; --k) {
+        const std::size_t r = t - static_cast<std::size_t>(k * o.sequence_interval);
+        // Rows dropped as bad would put the steps further apart than the interval.
+        spaced = spaced && ep.rows[r].frame == target.frame - k * frame_step;
+        rows.push_back(r);
+      }
+      if (!spaced) continue;
+      for (const auto& [camera, shift] : cams) {
+        IndexItem it;
+        it.train = is_train[e];
+        it.episode = static_cast<int>(e);
+        it.camera = camera;
+        it.rows = rows;
+        it.steer = static_cast<float>(std::clamp(target.steer + shift, -1.0, 1.0));
+        it.throttle = static_cast<float>(target.throttle);
+        it.brake = static_cast<float>(target.brake);
+        items.push_back(std::move(it));
+      }
+    }
+  }
+  return items;
+}
+
+const LogRow& target_row(const std::vector<EpisodeRecord>& episodes, const IndexItem& it) {
+  return episodes[static_cast<std::size_t>(it.episode)].rows[it.rows.back()];
+}
+
+// Steps 3-6.
+std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
+                                           const std::vector<EpisodeRecord>& episodes,
+                                           const PrepareOptions& o) {
+  std::vector<IndexItem> kept;
+  for (IndexItem& it : items) {
+    const LogRow& row = target_row(episodes, it);
+    if (std::abs(row.speed_kmh) < kStationaryKmh &&
+        unit(item_hash(o.seed, kStationary, it, 0)) >= o.stationary_keep)
+      continue;
+    const double steer = std::abs(static_cast<double>(it.steer));
+    if (steer < o.small_steer && unit(item_hash(o.seed, kSmallSteer, it, 0)) >= o.small_steer_keep)
+      continue;
+    const int copies = steer > o.large_steer ? 1 + o.large_steer_copies : 1;
+    for (int c = 0; c < copies; ++c) kept.push_back(it);
+  }
+
+  if (o.balance_hlc) {
+    std::array<std::vector<std::size_t>, 4> by_hlc;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      by_hlc[static_cast<std::size_t>(target_row(episodes, kept[i]).hlc)].push_back(i);
+    std::size_t rarest = SIZE_MAX;
+    for (int h = 1; h <= 3; ++h)
+      if (!by_hlc[h].empty()) rarest = std::min(rarest, by_hlc[h].size());
+    std::vector<bool> drop(kept.size(), false);
+    for (int h = 1; h <= 3; ++h) {
+      auto& ids = by_hlc[h];
+      if (ids.size() <= rarest) continue;
+      // A seeded order; the first `rarest` stay. Duplicates get distinct keys by position.
+      std::vector<std::pair<std::uint64_t, std::size_t>> keyed;
+      for (std::size_t i : ids) keyed.emplace_back(item_hash(o.seed, kHlcOrder, kept[i], i), i);
+      std::sort(keyed.begin(), keyed.end());
+      for (std::size_t k = rarest; k < keyed.size(); ++k) drop[keyed[k].second] = true;
+    }
+    std::vector<IndexItem> balanced;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      if (!drop[i]) balanced.push_back(std::move(kept[i]));
+    kept = std::move(balanced);
+  }
+
+  if (!o.augment) return kept;
+  std::vector<IndexItem> out;
+  out.reserve(kept.size() * 2);
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    out.push_back(kept[i]);
+    IndexItem copy = kept[i];
+    const std::uint64_t h = item_hash(o.seed, kAugmentKind, copy, i);
+    copy.augment = 1 + static_cast<int>(h % (kAugmentationKinds - 1));
+    copy.augment_seed = mix(h, i);
+    out.push_back(std::move(copy));
+  }
+  return out;
+}
+
+double small_share(const std::vector<IndexItem>& items, double small) {
+  if (items.empty()) return 0;
+  std::size_t n = 0;
+  for (const IndexItem& it : items) n += std::abs(static_cast<double>(it.steer)) < small ? 1 : 0;
+  return static_cast<double>(n) / static_cast<double>(items.size());
+}
+
+}  // namespace
+
+PrepareResult prepare_training_set(const std::string& recording_dir, const PrepareOptions& o) {
+  validate(o);
+  PrepareResult result;
+  RecordingOptions ro;
+  ro.skip_bad = o.skip_bad;
+  ro.check_images = true;
+  ro.threads = o.threads;
+  const std::vector<EpisodeRecord> episodes = load_recording(recording_dir, ro, result.bad);
+  const std::vector<bool> is_train = split_episodes(episodes.size(), o);
+  for (bool t : is_train) (t ? result.train_episodes : result.val_episodes) += 1;
+
+  std::vector<IndexItem> samples = camera_items(episodes, is_train, o, 1);
+  result.small_steer_share_before = small_share(samples, o.small_steer);
+  samples = balance_and_augment(std::move(samples), episodes, o);
+  result.small_steer_share_after = small_share(samples, o.small_steer);
+  std::vector<IndexItem> sequences =
+      balance_and_augment(camera_items(episodes, is_train, o, o.sequence_length), episodes, o);
+  for (const IndexItem& it : samples) (it.train ? result.train_samples : result.val_samples) += 1;
+  for (const IndexItem& it : sequences)
+    (it.train ? result.train_sequences : result.val_sequences) += 1;
+
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) fail(ErrorCode::kIo, o.out + ": cannot create the folder: " + ec.message());
+  const fs::path out(o.out);
+  write_file_atomic((out / kSamplesFile).string(), index_csv(samples, episodes));
+  write_file_atomic((out / kSequencesFile).string(), index_csv(sequences, episodes));
+
+  std::string train_names = "[", val_names = "[";
+  for (std::size_t e = 0; e < episodes.size(); ++e) {
+    std::string& list = is_train[e] ? train_names : val_names;
+    list += (list.size() > 1 ? ", " : "") + json_quote(episodes[e].name);
+  }
+  const std::string options = JsonObject()
+                                  .add("side_cameras", o.side_cameras)
+                                  .add("side_steer_shift", o.side_steer_shift)
+                                  .add("augment", o.augment)
+                                  .add("include_noisy", o.include_noisy)
+                                  .add("small_steer", o.small_steer)
+                                  .add("small_steer_keep", o.small_steer_keep)
+                                  .add("large_steer", o.large_steer)
+                                  .add("large_steer_copies", o.large_steer_copies)
+                                  .add("balance_hlc", o.balance_hlc)
+                                  .add("stationary_keep", o.stationary_keep)
+                                  .add("train_share", o.train_share)
+                                  .add("sequence_length", o.sequence_length)
+                                  .add("sequence_interval", o.sequence_interval)
+                                  .add("seed", o.seed)
+                                  .str();
+  const render::CameraSpec& cam = episodes.front().meta.cameras.front();
+  const std::string summary = prepare_result_json(result);
+  const std::string set =
+      JsonObject()
+          .add_raw("summary", summary)
+          .add("source", fs::absolute(recording_dir).lexically_normal().string())
+          .add("image_width", cam.width)
+          .add("image_height", cam.height)
+          .add_raw("train_episodes", train_names + "]")
+          .add_raw("val_episodes", val_names + "]")
+          .add_raw("options", options)
+          .str() +
+      "\n";
+  write_file_atomic((out / kSetFile).string(), set);
+  return result;
+}
+
+std::string prepare_result_json(const PrepareResult& r) {
+  return JsonObject()
+      .add("train_samples", r.train_samples)
+      .add("val_samples", r.val_samples)
+      .add("train_sequences", r.train_sequences)
+      .add("val_sequences", r.val_sequences)
+      .add("train_episodes", r.train_episodes)
+      .add("val_episodes", r.val_episodes)
+      .add("small_steer_share_before", r.small_steer_share_before)
+      .add("small_steer_share_after", r.small_steer_share_after)
+      .add("skipped_episodes", r.bad.skipped_episodes)
+      .add("skipped_rows", r.bad.skipped_rows)
+      .add("skipped_frames", r.bad.skipped_frames)
+      .str();
+}
+
+}  // namespace e2e::data

@@ -1,0 +1,26 @@
+#pragma once
+// A prepared training set read back: set.json, the sample and sequence index, and the log rows of
+// the recording it points at (for every step's measurements and HLC).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/data/recording.hpp"
+#include "core/data/training_index.hpp"
+
+namespace e2e::data {
+
+struct TrainingSet {
+  std::string dir, source;
+  int width = 0, height = 0;
+  std::vector<EpisodeRecord> episodes;
+  std::vector<IndexItem> samples, sequences;
+  BadDataReport bad;
+};
+
+// Error(kIo) naming SET/set.json when it is missing, kFormat with file and line for a malformed
+// index; the recording's own errors as load_recording (images are checked when they are read).
+std::shared_ptr<const TrainingSet> load_training_set(const std::string& set_dir,
+                                                     bool skip_bad = false);
+
+}  // namespace e2e::data

@@ -1,0 +1,214 @@
+// The paper's preparation (section 4.2) on a synthetic recording whose steering is mostly straight.
+#include "core/data/prepare.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "core/base/error.hpp"
+#include "core/base/file_read.hpp"
+#include "core/data/json_text.hpp"
+#include "core/data/training_set.hpp"
+#include "tests/dataset/synthetic_recording.hpp"
+
+namespace e2e::data {
+namespace {
+
+using testing::fresh_dir;
+using testing::write_synthetic_recording;
+
+struct Prepared {
+  std::string recording, set;
+  PrepareResult result;
+  std::shared_ptr<const TrainingSet> loaded;
+};
+
+Prepared prepare(PrepareOptions o = {}, const std::string& recording = {}) {
+  Prepared p;
+  p.recording = recording.empty() ? write_synthetic_recording(fresh_dir("rec")) : recording;
+  p.set = o.out.empty() ? fresh_dir("set") : o.out;
+  o.out = p.set;
+  p.result = prepare_training_set(p.recording, o);
+  p.loaded = load_training_set(p.set);
+  return p;
+}
+
+const LogRow& row_of(const TrainingSet& s, const IndexItem& it, std::size_t k) {
+  return s.episodes[static_cast<std::size_t>(it.episode)].rows[it.rows[k]];
+}
+const std::string& camera_of(const TrainingSet& s, const IndexItem& it) {
+  return s.episodes[static_cast<std::size_t>(it.episode)]
+      .meta.cameras[static_cast<std::size_t>(it.camera)]
+      .name;
+}
+
+TEST(Prepare, SummaryIsPrintedAndStoredInTheSet) {
+  const Prepared p = prepare();
+  const std::string set_json = read_file(p.set + "/set.json");
+  const JsonValue v = parse_json(set_json, "set.json");
+  const JsonValue& s = v.at("summary", "set.json");
+  EXPECT_EQ(s.at("train_samples", "").as_int(""), p.result.train_samples);
+  EXPECT_EQ(s.at("val_samples", "").as_int(""), p.result.val_samples);
+  EXPECT_EQ(s.at("train_sequences", "").as_int(""), p.result.train_sequences);
+  EXPECT_EQ(s.at("val_sequences", "").as_int(""), p.result.val_sequences);
+  EXPECT_GT(p.result.train_samples, 0);
+  EXPECT_GT(p.result.val_samples, 0);
+  EXPECT_GT(p.result.train_sequences, 0);
+  EXPECT_EQ(static_cast<std::int64_t>(p.loaded->samples.size()),
+            p.result.train_samples + p.result.val_samples);
+}
+
+TEST(Prepare, SideCamerasCarryShiftedSteering) {
+  PrepareOptions o;
+  o.augment = false;
+  o.small_steer_keep = 1;
+  o.large_steer_copies = 0;
+  o.balance_hlc = false;
+  o.stationary_keep = 1;
+  const Prepared p = prepare(o);
+  std::map<std::string, int> per_camera;
+  for (const IndexItem& it : p.loaded->samples) {
+    const std::string& cam = camera_of(*p.loaded, it);
+    const double recorded = row_of(*p.loaded, it, 0).steer;
+    const double shift = cam == "left" ? 0.1 : cam == "right" ? -0.1 : 0.0;
+    EXPECT_NEAR(it.steer, std::clamp(recorded + shift, -1.0, 1.0), 1e-6) << cam;
+    ++per_camera[cam];
+  }
+  EXPECT_EQ(per_camera["left"], per_camera["center"]);
+  EXPECT_EQ(per_camera["right"], per_camera["center"]);
+}
+
+TEST(Prepare, SideShiftIsConfigurable) {
+  PrepareOptions o;
+  o.side_steer_shift = 0.25;
+  o.augment = false;
+  const Prepared p = prepare(o);
+  for (const IndexItem& it : p.loaded->samples) {
+    if (camera_of(*p.loaded, it) == "left") {
+      EXPECT_NEAR(it.steer, std::clamp(row_of(*p.loaded, it, 0).steer + 0.25, -1.0, 1.0), 1e-6);
+    }
+  }
+}
+
+TEST(Prepare, SteeringBalanceLowersTheShareOfSmallAngles) {
+  const Prepared p = prepare();
+  EXPECT_GT(p.result.small_steer_share_before, 0.15);
+  EXPECT_LT(p.result.small_steer_share_after, 0.6 * p.result.small_steer_share_before);
+  std::size_t small = 0;
+  for (const IndexItem& it : p.loaded->samples) small += std::abs(it.steer) < 0.05f ? 1 : 0;
+  EXPECT_NEAR(static_cast<double>(small) / static_cast<double>(p.loaded->samples.size()),
+              p.result.small_steer_share_after, 1e-9);
+}
+
+TEST(Prepare, LargeAnglesAreDuplicated) {
+  PrepareOptions o;
+  o.augment = false;
+  o.balance_hlc = false;
+  o.large_steer_copies = 2;
+  const Prepared p = prepare(o);
+  std::map<std::tuple<int, std::size_t, int>, int> copies;
+  for (const IndexItem& it : p.loaded->samples)
+    if (std::abs(it.steer) > 0.2f) ++copies[{it.episode, it.rows[0], it.camera}];
+  ASSERT_FALSE(copies.empty());
+  for (const auto& [key, n] : copies) EXPECT_EQ(n, 3);
+}
+
+TEST(Prepare, JunctionCommandsAreBalanced) {
+  PrepareOptions o;
+  o.augment = false;
+  const Prepared p = prepare(o);
+  std::array<int, 4> per_hlc{};
+  for (const IndexItem& it : p.loaded->samples) ++per_hlc[row_of(*p.loaded, it, 0).hlc];
+  EXPECT_GT(per_hlc[2], 0);
+  EXPECT_EQ(per_hlc[1], per_hlc[2]);
+  EXPECT_EQ(per_hlc[3], per_hlc[2]);
+}
+
+TEST(Prepare, NoisyFramesAreLeftOutUnlessAsked) {
+  PrepareOptions o;
+  const Prepared p = prepare(o);
+  for (const IndexItem& it : p.loaded->samples) EXPECT_FALSE(row_of(*p.loaded, it, 0).noise_active);
+  o.include_noisy = true;
+  o.out.clear();
+  const Prepared q = prepare(o, p.recording);
+  bool any = false;
+  for (const IndexItem& it : q.loaded->samples) any = any || row_of(*q.loaded, it, 0).noise_active;
+  EXPECT_TRUE(any);
+}
+
+TEST(Prepare, StationaryFramesAreDownsampled) {
+  PrepareOptions o;
+  o.stationary_keep = 0;
+  const Prepared p = prepare(o);
+  for (const IndexItem& it : p.loaded->samples)
+    EXPECT_GE(std::abs(row_of(*p.loaded, it, 0).speed_kmh), 0.5);
+}
+
+TEST(Prepare, EveryItemHasOneAugmentedCopyReproducibleFromTheSeed) {
+  const Prepared p = prepare();
+  std::size_t plain = 0, augmented = 0;
+  std::set<int> kinds;
+  for (const IndexItem& it : p.loaded->samples) {
+    (it.augment == 0 ? plain : augmented) += 1;
+    if (it.augment) kinds.insert(it.augment);
+  }
+  EXPECT_EQ(plain, augmented);
+  EXPECT_EQ(kinds.size(), 5u);
+  PrepareOptions again;
+  again.out = fresh_dir("again");
+  prepare_training_set(p.recording, again);
+  EXPECT_EQ(read_file(again.out + "/samples.csv"), read_file(p.set + "/samples.csv"));
+  EXPECT_EQ(read_file(again.out + "/sequences.csv"), read_file(p.set + "/sequences.csv"));
+  PrepareOptions other;
+  other.out = fresh_dir("other");
+  other.seed = 99;
+  prepare_training_set(p.recording, other);
+  EXPECT_NE(read_file(other.out + "/samples.csv"), read_file(p.set + "/samples.csv"));
+}
+
+TEST(Prepare, SplitIsByEpisodeSeventyThirty) {
+  const Prepared p = prepare();
+  std::map<int, std::set<bool>> splits;
+  for (const IndexItem& it : p.loaded->samples) splits[it.episode].insert(it.train);
+  for (const IndexItem& it : p.loaded->sequences) splits[it.episode].insert(it.train);
+  int train = 0;
+  for (const auto& [episode, s] : splits) {
+    EXPECT_EQ(s.size(), 1u) << "episode " << episode << " is in both splits";
+    train += *s.begin() ? 1 : 0;
+  }
+  EXPECT_EQ(p.result.train_episodes, 4);  // 6 episodes: round(0.7 * 6)
+  EXPECT_EQ(p.result.val_episodes, 2);
+  EXPECT_EQ(train, 4);
+}
+
+TEST(Prepare, SequencesAreFiveFramesThreeApartInOneEpisode) {
+  const Prepared p = prepare();
+  ASSERT_FALSE(p.loaded->sequences.empty());
+  for (const IndexItem& it : p.loaded->sequences) {
+    ASSERT_EQ(it.rows.size(), 5u);
+    for (std::size_t k = 1; k < 5; ++k)
+      EXPECT_EQ(row_of(*p.loaded, it, k).frame - row_of(*p.loaded, it, k - 1).frame, 3);
+    // The target is the last frame's (camera-corrected) label.
+    const std::string& cam = camera_of(*p.loaded, it);
+    const double shift = cam == "left" ? 0.1 : cam == "right" ? -0.1 : 0.0;
+    EXPECT_NEAR(it.steer, std::clamp(row_of(*p.loaded, it, 4).steer + shift, -1.0, 1.0), 1e-6);
+  }
+}
+
+TEST(Prepare, BadOptionsNameTheSetting) {
+  PrepareOptions o;
+  o.out = fresh_dir("bad");
+  o.small_steer_keep = 2;
+  try {
+    prepare_training_set(write_synthetic_recording(fresh_dir("rec")), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidArg);
+    EXPECT_NE(std::string(e.what()).find("small steer keep"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace e2e::data
