@@ -15,7 +15,7 @@ int ConvGeometry::out_c_stride() const {
 }
 
 std::size_t conv_scratch_floats(const ConvGeometry& g) {
-  return static_cast<std::size_t>(g.pixels()) * g.out_c;
+  return static_cast<std::size_t>(g.out_w()) * g.out_c;
 }
 
 std::size_t conv_backward_weights_floats(const ConvGeometry& g) {
@@ -92,22 +92,24 @@ void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw
   if (dx == nullptr) return;
 
   // dx += dy w, a kernel row at a time: the product's rows (one per output pixel) are added onto
-  // their overlapping places in the image in order, which is col2im without a patch buffer.
-  T* dy_t = scratch;
-  for (int p = 0; p < pixels; ++p)
-    for (int o = 0; o < oc; ++o)
-      dy_t[static_cast<std::size_t>(o) * pixels + p] = dy[static_cast<std::size_t>(p) * oc + o];
+  // their overlapping places in the image in order, which is col2im without a patch buffer. A is
+  // one output row of dy, transposed (in L1) so the GEMM reads it column-major.
   std::fill(dx, dx + g.in_size(), T(0));
-  for (int oy = 0; oy < oh; ++oy)
+  T* dy_t = scratch;
+  for (int oy = 0; oy < oh; ++oy) {
+    const T* row = dy + static_cast<std::size_t>(oy) * ow * oc;
+    for (int ox = 0; ox < ow; ++ox)
+      for (int o = 0; o < oc; ++o) dy_t[o * ow + ox] = row[ox * oc + o];
     for (int kh = 0; kh < g.kernel_h; ++kh) {
       GemmArgs<T> xg;
       xg.m = ow, xg.n = run, xg.k = oc;
-      xg.a = dy_t + static_cast<std::size_t>(oy) * ow, xg.lda = pixels, xg.a_col_major = true;
+      xg.a = dy_t, xg.lda = ow, xg.a_col_major = true;
       xg.b = w_ck + kh * run, xg.ldb = ks;
       xg.c = dx + (oy * g.stride_h + kh) * in_row, xg.ldc = pixel_step;
       xg.accumulate_rows_in_order = true;
       gemm(xg);
     }
+  }
 }
 
 #define E2E_CONV_INSTANTIATE(T)                                                                \
