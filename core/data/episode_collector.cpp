@@ -1,6 +1,7 @@
 #include "core/data/episode_collector.hpp"
 
 #include <cmath>
+#include <optional>
 #include <span>
 
 #include "core/agents/expert_driver.hpp"
@@ -70,10 +71,23 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
   for (auto& image : images_) spans.emplace_back(image);
   EpisodeRecorder recorder(config_.out, plan.name, renderer_->cameras(), writer_);
 
+  // Two frames are in flight: frame k is begun, the world computes step k while the rasteriser
+  // draws, frame k + 1 is begun, and only then is frame k read back and handed to the recorder.
+  std::optional<LogRow> in_flight;
+  const auto land = [&] {
+    renderer_->finish_frame(spans);
+    recorder.add_frame(*in_flight, spans);
+    in_flight.reset();
+    counter.fetch_add(1, std::memory_order_relaxed);
+  };
   bool recovering = plan.recovery;
+  bool stopped = false;
   std::uint64_t step = 0;
-  while (!world_.done() && recorder.frames() < plan.frame_budget) {
-    if (stop.load(std::memory_order_relaxed)) return {false, recorder.frames()};
+  while (!world_.done() && recorder.frames() + (in_flight ? 1 : 0) < plan.frame_budget) {
+    if (stop.load(std::memory_order_relaxed)) {
+      stopped = true;
+      break;
+    }
     const world::Measurements m = world_.measurements();
     if (recovering && m.on_lane && std::abs(m.lane_offset_m) < kRecoveredOffsetM &&
         std::abs(m.heading_error_rad) < kRecoveredHeadingRad)
@@ -82,14 +96,15 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
       world_.snapshot(snapshot_);
       renderer_->begin_frame(snapshot_);
       const agents::ExpertStep s = expert.step(world_);
-      renderer_->finish_frame(spans);
-      recorder.add_frame(log_row(m, world_, s, recovering), spans);
-      counter.fetch_add(1, std::memory_order_relaxed);
+      if (in_flight) land();
+      in_flight = log_row(m, world_, s, recovering);
     } else {
       expert.step(world_);
     }
     ++step;
   }
+  if (in_flight) land();  // also when stopping: the renderer must have no frame left in flight
+  if (stopped) return {false, recorder.frames()};
 
   EpisodeMeta meta;
   meta.seed = plan.episode.seed;

@@ -77,11 +77,14 @@ class RateBar:
     def __init__(self, label, stream=None, every_s=5.0):
         self.label, self.stream = label, stream or sys.stderr
         self.tty = self.stream.isatty()
-        self.every_s, self._last = every_s, None
+        self.every_s, self._last, self._line = every_s, None, None
 
     def __call__(self, done, total, message):
         frac = done / total if total else 0.0
         line = '%s [%-30s] %d/%d %s' % (self.label, '#' * int(30 * frac), done, total, message)
+        if line == self._line:
+            return False
+        self._line = line
         if self.tty:
             self.stream.write('\r\x1b[K' + line)
         else:

@@ -1,0 +1,202 @@
+"""./e2e collect / data stats / prepare / bench collect through the CLI, and the Python data API:
+the recording layout and JSON contracts, a campaign killed mid-way and rerun (nothing lost,
+nothing duplicated), bad data and bad arguments."""
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from e2edrive.data import Dataset, collect, prepare, stats
+from e2edrive.errors import E2EError
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), '..'))
+COLUMNS = ['frame', 'time_s', 'town', 'weather', 'steer', 'throttle', 'brake', 'speed_kmh',
+           'speed_limit_kmh', 'traffic_light', 'hlc', 'noise_active', 'recovery', 'x', 'y', 'yaw',
+           'lane_offset_m', 'route_progress']
+SMALL = ['--town', 'town2', '--observations', '80', '--episode-frames', '20', '--jobs', '2',
+         '--weathers', 'ClearNoon,ClearSunset', '--vehicles', '0,5', '--seed', '4']
+
+
+def cli_cmd(*args):
+    return [sys.executable, '-m', 'e2edrive'] + list(args)
+
+
+def cli_env():
+    return dict(os.environ, PYTHONPATH=os.path.join(ROOT, 'python'))
+
+
+def cli(*args):
+    return subprocess.run(cli_cmd(*args), env=cli_env(), capture_output=True, text=True,
+                          timeout=300)
+
+
+def episodes(rec):
+    return sorted(d for d in os.listdir(rec) if os.path.isdir(os.path.join(rec, d)))
+
+
+@pytest.fixture(scope='module')
+def recording(tmp_path_factory):
+    rec = str(tmp_path_factory.mktemp('data') / 'rec')
+    r = cli('collect', *SMALL, '--out', rec, '--json')
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out['observations'] == 80 and out['recorded_observations'] == 80
+    assert 'obs/s' in r.stderr and 'ETA' in r.stderr  # the progress bar
+    return rec
+
+
+def test_recording_layout_and_columns(recording):
+    names = episodes(recording)
+    assert len(names) >= 4
+    total = 0
+    for name in names:
+        ep = os.path.join(recording, name)
+        meta = json.load(open(os.path.join(ep, 'meta.json')))
+        assert set(meta) >= {'seed', 'town', 'weather', 'vehicles', 'cameras', 'software_version'}
+        assert [c['name'] for c in meta['cameras']] == ['left', 'center', 'right']
+        with open(os.path.join(ep, 'log.csv')) as f:
+            rows = list(csv.reader(f))
+        assert rows[0] == COLUMNS
+        assert len(rows) - 1 == meta['frames']
+        for row in rows[1:]:
+            for cam in ('left', 'center', 'right'):
+                assert os.path.exists(os.path.join(ep, 'images', '%06d_%s.png' % (int(row[0]), cam)))
+        total += meta['frames']
+    assert total == 80
+
+
+def test_stats_json_and_plot(recording, tmp_path):
+    plot = str(tmp_path / 'stats.png')
+    r = cli('data', 'stats', recording, '--json', '--plot', plot)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s['observations'] == 80
+    assert set(s['per_hlc']) == {'follow_lane', 'left', 'right', 'straight'}
+    assert set(s['per_traffic_light']) == {'none', 'green', 'yellow', 'red'}
+    assert set(s['per_weather']) == {'ClearNoon', 'ClearSunset'}
+    assert set(s['per_vehicles']) == {'0', '5'}
+    assert sum(s['steering_histogram']['counts']) == 80
+    for key in ('stationary_share', 'noise_share', 'recovery_share'):
+        assert 0 <= s[key] <= 1
+    assert os.path.getsize(plot) > 1000
+    assert stats(recording) == s
+
+
+def test_prepare_json_is_stored_in_the_set_and_the_reader_reads_it(recording, tmp_path):
+    set_dir = str(tmp_path / 'set')
+    r = cli('prepare', recording, '--out', set_dir, '--json')
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    for key in ('train_samples', 'val_samples', 'train_sequences', 'val_sequences'):
+        assert out[key] >= 0
+    assert out['train_samples'] > 0
+    assert json.load(open(os.path.join(set_dir, 'set.json')))['summary'] == out
+    assert prepare(recording, str(tmp_path / 'set2')) == out  # same seed, same set
+    with Dataset(set_dir, batch_size=8) as ds:
+        images, meas, hlc, targets, epoch = ds.next()
+        assert images.shape == (8, 1, 180, 300, 3) and images.dtype == np.uint8
+        assert meas.shape == (8, 1, 3) and hlc.shape == (8, 1) and targets.shape == (8, 3)
+        assert epoch == 0 and images.std() > 5
+    if out['train_sequences']:
+        with Dataset(set_dir, batch_size=2, sequences=True) as ds:
+            assert ds.steps == 5 and ds.next()[0].shape == (2, 5, 180, 300, 3)
+
+
+def test_killed_campaign_resumes_without_loss_or_duplicates(tmp_path):
+    rec = str(tmp_path / 'rec')
+    args = ['collect', '--town', 'town2', '--observations', '120', '--episode-frames', '20',
+            '--jobs', '2', '--seed', '9', '--out', rec]
+    proc = subprocess.Popen(cli_cmd(*args), env=cli_env(), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    # Kill it once some episodes are complete and others are being written.
+    deadline = time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        done = [d for d in (episodes(rec) if os.path.isdir(rec) else [])
+                if os.path.exists(os.path.join(rec, d, 'meta.json'))]
+        if len(done) >= 2:
+            break
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    before = {d: open(os.path.join(rec, d, 'log.csv')).read() for d in episodes(rec)
+              if not d.startswith('.') and os.path.exists(os.path.join(rec, d, 'meta.json'))}
+    assert 2 <= len(before) < 6, 'the kill came too late to test a resume'
+    r = cli(*args, '--json')
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out['observations'] == 120
+    assert out['kept_episodes'] == len(before)
+    names = episodes(rec)
+    assert not [d for d in names if d.startswith('.')]  # temporaries removed
+    frames = 0
+    for name in names:
+        log = open(os.path.join(rec, name, 'log.csv')).read()
+        if name in before:
+            assert log == before[name]  # kept as it was
+        rows = log.splitlines()[1:]
+        assert len({row.split(',')[0] for row in rows}) == len(rows)  # no duplicate frames
+        frames += len(rows)
+    assert frames == 120
+    # The resumed campaign equals one that ran through without a kill.
+    whole = str(tmp_path / 'whole')
+    args[-1] = whole
+    assert cli(*args).returncode == 0
+    assert episodes(whole) == names
+    for name in names:
+        assert (open(os.path.join(whole, name, 'log.csv')).read() ==
+                open(os.path.join(rec, name, 'log.csv')).read())
+
+
+def test_bad_data_names_the_file_and_skip_bad_counts_it(recording, tmp_path):
+    import shutil
+    rec = str(tmp_path / 'bad')
+    shutil.copytree(recording, rec)
+    names = episodes(rec)
+    os.remove(os.path.join(rec, names[0], 'meta.json'))
+    log = os.path.join(rec, names[1], 'log.csv')
+    lines = open(log).read().splitlines()
+    lines[3] = '3,oops'
+    open(log, 'w').write('\n'.join(lines) + '\n')
+    r = cli('data', 'stats', rec, '--json')
+    assert r.returncode == 1
+    assert os.path.join(rec, names[0], 'meta.json') in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+    r = cli('data', 'stats', rec, '--json', '--skip-bad')
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s['skipped']['episodes'] == 1 and s['skipped']['rows'] == 1
+    os.remove(os.path.join(rec, names[2], 'images', '000005_left.png'))
+    r = cli('prepare', rec, '--out', str(tmp_path / 'set'), '--skip-bad', '--json')
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out['skipped_frames'] == 1 and out['skipped_rows'] == 1
+    r = cli('prepare', rec, '--out', str(tmp_path / 'set'))
+    assert r.returncode == 1 and 'meta.json' in r.stderr
+    with pytest.raises(E2EError) as e:
+        stats(rec)
+    assert e.value.status_name == 'E2E_ERR_IO'
+
+
+@pytest.mark.parametrize('args', [
+    ['collect', '--out', 'x', '--observations', '0'],
+    ['collect', '--out', 'x', '--noise', '1.5'],
+    ['collect', '--out', 'x', '--vehicles', 'a,b'],
+    ['prepare', 'x', '--out', 'y', '--train-share', '0'],
+    ['data', 'stats', 'x', '--bins', '0'],
+])
+def test_bad_arguments_exit_2_with_one_line(args):
+    r = cli(*args)
+    assert r.returncode == 2
+    assert len(r.stderr.strip().splitlines()) == 1, r.stderr
+
+
+def test_unknown_weather_is_an_engine_error(tmp_path):
+    with pytest.raises(E2EError) as e:
+        collect(str(tmp_path / 'r'), town='town2', observations=5, weathers=['Sunny'])
+    assert e.value.status_name == 'E2E_ERR_INVALID_ARG' and 'Sunny' in str(e.value)

@@ -1,0 +1,69 @@
+"""./e2e prepare DIR --out SET [--json]: the paper's training set (section 4.2) from a recording:
+centre-camera samples, left/right samples with steering +/-SHIFT, one augmented copy per sample
+(brightness, contrast, Gaussian noise, blur or dark polygons, drawn from the seed and applied when
+reading), steering balance (small angles downsampled, large ones duplicated), junction-HLC
+balance, stationary frames downsampled, noisy frames left out, a 70/30 split by episode, and
+CNN-LSTM sequences of 5 frames 3 apart. SET is an index pointing at DIR's images (no copies).
+Prints {"train_samples", "val_samples", "train_sequences", "val_sequences", ...}, also stored in
+SET/set.json."""
+import json
+
+from ..data import prepare
+from .usage import UsageError
+
+
+def register(sub):
+    p = sub.add_parser('prepare', help='make a training set (index) from a recording',
+                       description=__doc__)
+    p.add_argument('dir', metavar='DIR', help='the recording (./e2e collect --out DIR)')
+    p.add_argument('--out', required=True, metavar='SET')
+    p.add_argument('--json', action='store_true', help='print JSON')
+    p.add_argument('--side-shift', type=float, default=0.1, metavar='S',
+                   help='steering added for the left camera, taken for the right (default 0.1)')
+    p.add_argument('--no-side-cameras', action='store_true', help='centre camera only')
+    p.add_argument('--no-augment', action='store_true', help='no augmented copies')
+    p.add_argument('--include-noisy', action='store_true', help='keep frames under noise')
+    p.add_argument('--small-steer', type=float, default=0.05, metavar='A')
+    p.add_argument('--small-keep', type=float, default=0.3, metavar='P',
+                   help='share of |steer| < A samples kept (default 0.3)')
+    p.add_argument('--large-steer', type=float, default=0.2, metavar='A')
+    p.add_argument('--large-copies', type=int, default=1, metavar='N',
+                   help='extra copies of |steer| > A samples (default 1)')
+    p.add_argument('--no-hlc-balance', action='store_true')
+    p.add_argument('--stationary-keep', type=float, default=0.2, metavar='P')
+    p.add_argument('--train-share', type=float, default=0.7, metavar='P',
+                   help='share of episodes for training (default 0.7)')
+    p.add_argument('--sequence-length', type=int, default=5)
+    p.add_argument('--sequence-interval', type=int, default=3)
+    p.add_argument('--seed', type=int, default=0)
+    p.add_argument('--skip-bad', action='store_true', help='count bad data instead of failing')
+    p.set_defaults(func=run)
+
+
+def _check(args):
+    for name in ('small_keep', 'stationary_keep'):
+        if not 0.0 <= getattr(args, name) <= 1.0:
+            raise UsageError('--%s must be a share in 0..1' % name.replace('_', '-'))
+    if not 0.0 < args.train_share <= 1.0:
+        raise UsageError('--train-share must be in (0, 1], got %g' % args.train_share)
+    if args.sequence_length < 1 or args.sequence_interval < 1:
+        raise UsageError('--sequence-length and --sequence-interval must be at least 1')
+    if args.large_copies < 0:
+        raise UsageError('--large-copies must not be negative')
+
+
+def run(args):
+    _check(args)
+    r = prepare(args.dir, args.out, side_cameras=not args.no_side_cameras,
+                side_steer_shift=args.side_shift, augment=not args.no_augment,
+                include_noisy=args.include_noisy, small_steer=args.small_steer,
+                small_steer_keep=args.small_keep, large_steer=args.large_steer,
+                large_steer_copies=args.large_copies, balance_hlc=not args.no_hlc_balance,
+                stationary_keep=args.stationary_keep, train_share=args.train_share,
+                sequence_length=args.sequence_length, sequence_interval=args.sequence_interval,
+                seed=args.seed, skip_bad=args.skip_bad)
+    if args.json:
+        print(json.dumps(r))
+    else:
+        for k, v in r.items():
+            print('%-26s %s' % (k, v))
