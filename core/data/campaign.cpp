@@ -105,9 +105,9 @@ class RoundRunner {
       std::unique_lock lock(mutex_);
       while (finished_workers_ < n) {
         changed_.wait_for(lock, std::chrono::milliseconds(250));
-        lock.unlock();
-        report(done_before, fresh_before, episodes_before + static_cast<int>(recorded.size()),
-               total_episodes);
+        const int episodes_done = episodes_before + static_cast<int>(recorded.size());
+        lock.unlock();  // the callback may take its time; the workers go on meanwhile
+        report(done_before, fresh_before, episodes_done, total_episodes);
         lock.lock();
       }
     }
