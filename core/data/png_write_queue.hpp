@@ -20,8 +20,8 @@ class PngWriteQueue {
  public:
   struct Group;
 
-  // threads >= 1; compression 0..9 (zlib level; 1 is several times faster than the default 3 and
-  // only some 10% larger on rendered frames).
+  // threads >= 1; compression 0..9 (zlib level; 1 is faster than OpenCV's default 3 and only
+  // some 10% larger on rendered frames).
   PngWriteQueue(int threads, int compression, std::size_t max_pending);
   ~PngWriteQueue();
   PngWriteQueue(const PngWriteQueue&) = delete;
