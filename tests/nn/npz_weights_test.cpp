@@ -102,7 +102,7 @@ TEST(NpzWeights, MissingWrongShapeAndUnknownEntriesAreMismatched) {
   std::string msg = import_error(m, encode_zip(without));
   EXPECT_NE(msg.find("no 'conv2.weight'"), std::string::npos) << msg;
   auto reshaped = entries;
-  const std::vector<float> zeros(4 * 3 * 3 * 3 + 3);
+  const std::vector<float> zeros(4 * 3 * 3 * 4);
   reshaped[0].data = encode_npy({4, 3, 3, 4}, zeros.data());
   msg = import_error(m, encode_zip(reshaped));
   EXPECT_NE(msg.find("'conv1.weight' has shape [4, 3, 3, 4], the model needs [4, 3, 3, 3]"),
