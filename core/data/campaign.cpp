@@ -218,8 +218,14 @@ CampaignResult run_campaign(const CampaignConfig& config, const ProgressFn& prog
         ++result.recorded_episodes;
       }
     }
+    const std::int64_t before = have;
     for (std::int64_t k = 0; k < count; ++k) have += frames.at(next_index + static_cast<int>(k));
     next_index += static_cast<int>(count);
+    // Further rounds would plan the same kind of episodes again; none would ever get anywhere.
+    if (have == before)
+      fail(ErrorCode::kBadState, "collect: " + std::to_string(count) +
+                                     " episodes ended before their first frame (town " +
+                                     config.town + "); no observations can be recorded");
   }
   for (const auto& [index, n] : frames) {
     if (index >= next_index) continue;
