@@ -195,3 +195,34 @@ def test_pytorch_reproduces_exported_weights(tmp_path, spec, lstm):
         with __import__('torch').no_grad():
             theirs = forward(images, features).numpy()
         np.testing.assert_allclose(m.predict(images, features), theirs, rtol=1e-4, atol=1e-5)
+
+
+def _cli(*args):
+    import json
+    import os
+    import subprocess
+    import sys
+    root = os.path.join(os.path.dirname(__file__), '..')
+    env = dict(os.environ, PYTHONPATH=os.path.join(root, 'python'))
+    r = subprocess.run([sys.executable, '-m', 'e2edrive'] + list(args), env=env,
+                       capture_output=True, text=True)
+    return r.returncode, (json.loads(r.stdout) if r.returncode == 0 else None), r.stderr
+
+
+def test_cli_bench_reports_the_contract_keys():
+    rc, out, err = _cli('bench', 'train', '--model', 'cnn', '--batch', '2', '--rounds', '1',
+                        '--seconds', '0.01', '--vs-torch', '--json')
+    assert rc == 0, err
+    assert set(out) == {'samples_per_s', 'torch_samples_per_s', 'speedup'}
+    assert out['samples_per_s'] > 0 and out['speedup'] > 0
+    rc, out, err = _cli('bench', 'infer', '--model', 'cnn_lstm', '--rounds', '1', '--seconds',
+                        '0.01', '--json')
+    assert rc == 0, err
+    assert set(out) == {'latency_ms'} and out['latency_ms'] > 0
+
+
+def test_cli_bench_refuses_bad_arguments():
+    rc, _, err = _cli('bench', 'train', '--batch', '0', '--json')
+    assert rc == 2 and '--batch' in err
+    rc, _, err = _cli('bench', 'train', '--model', 'resnet')
+    assert rc == 2 and 'invalid choice' in err
