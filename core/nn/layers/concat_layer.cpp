@@ -2,19 +2,20 @@
 
 #include "core/base/error.hpp"
 #include "core/nn/layers/layer_factory.hpp"
+#include "core/nn/layers/row_layer.hpp"
 
 namespace e2e::nn {
 namespace {
 
 // Appends slices of the model's vector inputs (measurements, command) to each row.
-class ConcatLayer final : public Layer {
+class ConcatLayer final : public RowLayer {
  public:
   ConcatLayer(std::string name, const Dims& in, const Dims& out, std::vector<FeatureSlice> slices)
-      : Layer(std::move(name), in, out), slices_(std::move(slices)) {}
+      : RowLayer(std::move(name), in, out), slices_(std::move(slices)) {}
 
-  void forward(const LayerData& d, const RunContext& ctx) override {
+  void forward_rows(const LayerData& d, int begin, int end, int, const RunContext& ctx) override {
     const std::size_t in = in_dims().size(), out = out_dims().size();
-    for (int r = 0; r < d.rows; ++r) {
+    for (int r = begin; r < end; ++r) {
       float* y = d.y + r * out;
       std::memcpy(y, d.x + r * in, sizeof(float) * in);
       std::size_t at = in;
@@ -26,10 +27,11 @@ class ConcatLayer final : public Layer {
     }
   }
 
-  void backward(const LayerData& d, const RunContext&) override {
+  void backward_rows(const LayerData& d, int begin, int end, int, const RunContext&) override {
     if (d.dx == nullptr) return;
     const std::size_t in = in_dims().size(), out = out_dims().size();
-    for (int r = 0; r < d.rows; ++r) std::memcpy(d.dx + r * in, d.dy + r * out, sizeof(float) * in);
+    for (int r = begin; r < end; ++r)
+      std::memcpy(d.dx + r * in, d.dy + r * out, sizeof(float) * in);
   }
 
  private:

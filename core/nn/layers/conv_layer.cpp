@@ -4,19 +4,19 @@
 #include "core/base/error.hpp"
 #include "core/nn/kernels/conv2d_kernels.hpp"
 #include "core/nn/layers/layer_factory.hpp"
-#include "core/nn/layers/parallel_rows.hpp"
+#include "core/nn/layers/row_layer.hpp"
 
 namespace e2e::nn {
 namespace {
 
-// Convolution with an optional fused ReLU. Images are split between threads; a batch smaller
-// than the thread count (batch-1 inference) is split by output rows instead. Each thread
-// accumulates its own weight gradient, and the partial sums are added in thread order.
-class ConvLayer final : public Layer {
+// Convolution with an optional fused ReLU. Images are split between threads (a batch smaller
+// than the thread count, batch-1 inference, by output rows instead). Each thread accumulates
+// its own weight gradient, and the partial sums are added in thread order.
+class ConvLayer final : public RowLayer {
  public:
   ConvLayer(std::string name, const Dims& in, const Dims& out, const ConvGeometry& g, bool relu,
             ParameterSet& params)
-      : Layer(std::move(name), in, out), g_(g), relu_(relu), params_(params) {
+      : RowLayer(std::move(name), in, out), g_(g), relu_(relu), params_(params) {
     const double field = static_cast<double>(g.kernel_h) * g.kernel_w;
     ParameterInfo w;
     w.name = this->name() + ".weight";
@@ -45,10 +45,15 @@ class ConvLayer final : public Layer {
     packed_version_ = 0;
   }
 
+  // A batch smaller than the thread count is split by output rows instead of images.
   void forward(const LayerData& d, const RunContext& ctx) override {
-    refresh_packed_weights();
+    if (d.rows >= ctx.threads) {
+      RowLayer::forward(d, ctx);
+      return;
+    }
+    begin_forward(ctx);
     const int oh = g_.out_h();
-    const int parts = d.rows >= ctx.threads ? 1 : std::min(oh, (ctx.threads + d.rows - 1) / d.rows);
+    const int parts = std::min(oh, (ctx.threads + d.rows - 1) / d.rows);
     const float* bias = params_.value(b_id_);
     parallel_ranges(ctx.threads, d.rows * parts, [&](int, int begin, int end) {
       for (int item = begin; item < end; ++item) {
@@ -59,21 +64,32 @@ class ConvLayer final : public Layer {
     });
   }
 
-  void backward(const LayerData& d, const RunContext& ctx) override {
+  void begin_forward(const RunContext&) override { refresh_packed_weights(); }
+
+  void forward_rows(const LayerData& d, int begin, int end, int, const RunContext&) override {
+    const float* bias = params_.value(b_id_);
+    for (int r = begin; r < end; ++r)
+      conv2d_forward(g_, d.x + r * g_.in_size(), w_kc_, bias, relu_, d.y + r * g_.out_size(), 0,
+                     g_.out_h());
+  }
+
+  void begin_backward(const RunContext& ctx) override {
     refresh_packed_weights();
-    const std::size_t partial = partial_floats();
     for (int t = 0; t < ctx.threads; ++t)
-      std::fill(thread_partial(t), thread_partial(t) + partial, 0.0f);
-    parallel_ranges(ctx.threads, d.rows, [&](int tid, int begin, int end) {
-      float* dw = thread_partial(tid);
-      float* db = dw + static_cast<std::size_t>(g_.out_c) * g_.patch_stride();
-      for (int r = begin; r < end; ++r) {
-        conv2d_backward(g_, d.x + r * g_.in_size(), relu_ ? d.y + r * g_.out_size() : nullptr,
-                        d.dy + r * g_.out_size(), dw, db,
-                        d.dx != nullptr ? d.dx + r * g_.in_size() : nullptr, w_ck_,
-                        thread_block(tid));
-      }
-    });
+      std::fill(thread_partial(t), thread_partial(t) + partial_floats(), 0.0f);
+  }
+
+  void backward_rows(const LayerData& d, int begin, int end, int tid, const RunContext&) override {
+    float* dw = thread_partial(tid);
+    float* db = dw + static_cast<std::size_t>(g_.out_c) * g_.patch_stride();
+    for (int r = begin; r < end; ++r)
+      conv2d_backward(g_, d.x + r * g_.in_size(), relu_ ? d.y + r * g_.out_size() : nullptr,
+                      d.dy + r * g_.out_size(), dw, db,
+                      d.dx != nullptr ? d.dx + r * g_.in_size() : nullptr, w_ck_,
+                      thread_block(tid));
+  }
+
+  void end_backward(const RunContext& ctx) override {
     float* gw = params_.grad(w_id_);
     float* gb = params_.grad(b_id_);
     const int k = g_.patch(), ks = g_.patch_stride();

@@ -1,34 +1,32 @@
 #include "core/base/error.hpp"
 #include "core/nn/kernels/elementwise_kernels.hpp"
 #include "core/nn/layers/layer_factory.hpp"
-#include "core/nn/layers/parallel_rows.hpp"
+#include "core/nn/layers/row_layer.hpp"
 
 namespace e2e::nn {
 namespace {
 
-class CropLayer final : public Layer {
+class CropLayer final : public RowLayer {
  public:
   CropLayer(std::string name, const Dims& in, const Dims& out, const CropGeometry& g,
             bool normalise)
-      : Layer(std::move(name), in, out), g_(g), normalise_(normalise) {}
+      : RowLayer(std::move(name), in, out), g_(g), normalise_(normalise) {}
 
   bool reads_bytes() const override { return true; }
 
-  void forward(const LayerData& d, const RunContext& ctx) override {
+  void forward_rows(const LayerData& d, int begin, int end, int, const RunContext&) override {
     const std::size_t in = g_.in_size(), out = g_.out_size();
-    parallel_ranges(ctx.threads, d.rows, [&](int, int begin, int end) {
-      for (int r = begin; r < end; ++r) {
-        if (d.x_bytes != nullptr)
-          crop_forward(g_, d.x_bytes + r * in, d.y + r * out, normalise_);
-        else
-          crop_forward(g_, d.x + r * in, d.y + r * out, normalise_);
-      }
-    });
+    for (int r = begin; r < end; ++r) {
+      if (d.x_bytes != nullptr)
+        crop_forward(g_, d.x_bytes + r * in, d.y + r * out, normalise_);
+      else
+        crop_forward(g_, d.x + r * in, d.y + r * out, normalise_);
+    }
   }
 
-  void backward(const LayerData& d, const RunContext&) override {
+  void backward_rows(const LayerData& d, int begin, int end, int, const RunContext&) override {
     if (d.dx == nullptr) return;
-    for (int r = 0; r < d.rows; ++r)
+    for (int r = begin; r < end; ++r)
       crop_backward(g_, d.dy + r * g_.out_size(), d.dx + r * g_.in_size(), normalise_);
   }
 

@@ -3,28 +3,33 @@
 #include "core/base/error.hpp"
 #include "core/nn/kernels/elementwise_kernels.hpp"
 #include "core/nn/layers/layer_factory.hpp"
+#include "core/nn/layers/row_layer.hpp"
 #include "core/nn/tensor/random.hpp"
 
 namespace e2e::nn {
 namespace {
 
-// Dropout while training, the identity when predicting or evaluating.
-class DropoutLayer final : public Layer {
+// Dropout while training, the identity when predicting or evaluating. Element i of row r has
+// mask index r * size + i whichever thread computes it.
+class DropoutLayer final : public RowLayer {
  public:
   DropoutLayer(std::string name, const Dims& in, double rate, int index)
-      : Layer(std::move(name), in, in), rate_(rate), index_(index) {}
+      : RowLayer(std::move(name), in, in), rate_(rate), index_(index) {}
 
-  void forward(const LayerData& d, const RunContext& ctx) override {
-    const std::size_t n = in_dims().size() * d.rows;
+  void forward_rows(const LayerData& d, int begin, int end, int, const RunContext& ctx) override {
+    const std::size_t n = in_dims().size(), at = n * begin;
+    const std::size_t count = n * static_cast<std::size_t>(end - begin);
     if (ctx.training)
-      dropout_forward(n, mask_seed(ctx), 0, rate_, d.x, d.y);
+      dropout_forward(count, mask_seed(ctx), at, rate_, d.x + at, d.y + at);
     else
-      std::memcpy(d.y, d.x, sizeof(float) * n);
+      std::memcpy(d.y + at, d.x + at, sizeof(float) * count);
   }
 
-  void backward(const LayerData& d, const RunContext& ctx) override {
+  void backward_rows(const LayerData& d, int begin, int end, int, const RunContext& ctx) override {
     if (d.dx == nullptr) return;
-    dropout_backward(in_dims().size() * d.rows, mask_seed(ctx), 0, rate_, d.dy, d.dx);
+    const std::size_t n = in_dims().size(), at = n * begin;
+    dropout_backward(n * static_cast<std::size_t>(end - begin), mask_seed(ctx), at, rate_,
+                     d.dy + at, d.dx + at);
   }
 
  private:

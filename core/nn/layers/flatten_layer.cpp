@@ -1,22 +1,26 @@
 #include <cstring>
 
 #include "core/nn/layers/layer_factory.hpp"
+#include "core/nn/layers/row_layer.hpp"
 
 namespace e2e::nn {
 namespace {
 
 // h x w x c rows become vectors in the same (h, w, c) order, as Keras's Flatten on channels-last
 // images; a PyTorch model gets the same order with x.permute(0, 2, 3, 1).flatten(1).
-class FlattenLayer final : public Layer {
+class FlattenLayer final : public RowLayer {
  public:
   FlattenLayer(std::string name, const Dims& in)
-      : Layer(std::move(name), in, Dims{1, 1, static_cast<int>(in.size()), false}) {}
+      : RowLayer(std::move(name), in, Dims{1, 1, static_cast<int>(in.size()), false}) {}
 
-  void forward(const LayerData& d, const RunContext&) override {
-    std::memcpy(d.y, d.x, sizeof(float) * in_dims().size() * d.rows);
+  void forward_rows(const LayerData& d, int begin, int end, int, const RunContext&) override {
+    const std::size_t n = in_dims().size();
+    std::memcpy(d.y + begin * n, d.x + begin * n, sizeof(float) * n * (end - begin));
   }
-  void backward(const LayerData& d, const RunContext&) override {
-    if (d.dx != nullptr) std::memcpy(d.dx, d.dy, sizeof(float) * in_dims().size() * d.rows);
+  void backward_rows(const LayerData& d, int begin, int end, int, const RunContext&) override {
+    if (d.dx == nullptr) return;
+    const std::size_t n = in_dims().size();
+    std::memcpy(d.dx + begin * n, d.dy + begin * n, sizeof(float) * n * (end - begin));
   }
 };
 

@@ -35,6 +35,8 @@ struct LayerData {
   int rows = 0;                           // input rows
 };
 
+class RowLayer;
+
 class Layer {
  public:
   virtual ~Layer() = default;
@@ -54,6 +56,8 @@ class Layer {
 
   virtual void forward(const LayerData& d, const RunContext& ctx) = 0;
   virtual void backward(const LayerData& d, const RunContext& ctx) = 0;
+  // This layer as a RowLayer, or null when its rows depend on each other (dense, LSTM).
+  virtual RowLayer* row_layer() { return nullptr; }
 
  protected:
   Layer(std::string name, const Dims& in, const Dims& out)

@@ -1,29 +1,29 @@
 #include "core/nn/kernels/elementwise_kernels.hpp"
 #include "core/nn/layers/layer_factory.hpp"
-#include "core/nn/layers/parallel_rows.hpp"
+#include "core/nn/layers/row_layer.hpp"
 
 namespace e2e::nn {
 namespace {
 
-class NormaliseLayer final : public Layer {
+class NormaliseLayer final : public RowLayer {
  public:
-  NormaliseLayer(std::string name, const Dims& in) : Layer(std::move(name), in, in) {}
+  NormaliseLayer(std::string name, const Dims& in) : RowLayer(std::move(name), in, in) {}
 
   bool reads_bytes() const override { return true; }
 
-  void forward(const LayerData& d, const RunContext& ctx) override {
-    const std::size_t n = in_dims().size();
-    parallel_ranges(ctx.threads, d.rows, [&](int, int begin, int end) {
-      const std::size_t count = n * static_cast<std::size_t>(end - begin);
-      if (d.x_bytes != nullptr)
-        normalise_forward(count, d.x_bytes + begin * n, d.y + begin * n);
-      else
-        normalise_forward(count, d.x + begin * n, d.y + begin * n);
-    });
+  void forward_rows(const LayerData& d, int begin, int end, int, const RunContext&) override {
+    const std::size_t n = in_dims().size(), count = n * static_cast<std::size_t>(end - begin);
+    if (d.x_bytes != nullptr)
+      normalise_forward(count, d.x_bytes + begin * n, d.y + begin * n);
+    else
+      normalise_forward(count, d.x + begin * n, d.y + begin * n);
   }
 
-  void backward(const LayerData& d, const RunContext&) override {
-    if (d.dx != nullptr) normalise_backward(in_dims().size() * d.rows, d.dy, d.dx);
+  void backward_rows(const LayerData& d, int begin, int end, int, const RunContext&) override {
+    if (d.dx == nullptr) return;
+    const std::size_t n = in_dims().size();
+    normalise_backward(n * static_cast<std::size_t>(end - begin), d.dy + begin * n,
+                       d.dx + begin * n);
   }
 };
 

@@ -9,6 +9,7 @@
 
 #include "core/base/error.hpp"
 #include "core/nn/kernels/gemm.hpp"
+#include "core/nn/layers/row_layer.hpp"
 #include "core/nn/optim/gradient_clip.hpp"
 #include "core/nn/optim/mse_loss.hpp"
 
@@ -35,7 +36,8 @@ Model::Model(ModelSpec spec, const ModelOptions& options)
   initialize_parameters(params_, options_.seed);
   adam_.reset(params_.count());
   loss_weights_.assign(static_cast<std::size_t>(outputs()), 1.0f);
-  batch_rows_.assign(layers_.size(), 0);
+  layer_data_.assign(layers_.size(), LayerData{});
+  runs_.reserve(layers_.size());
 }
 
 Model::~Model() = default;
@@ -156,7 +158,7 @@ void Model::ensure_capacity(int samples) {
   capacity_threads_ = threads_;
 }
 
-void Model::forward(const BatchView& in, bool training) {
+RunContext Model::context(const BatchView& in, bool training) const {
   RunContext ctx;
   ctx.threads = threads_;
   ctx.training = training;
@@ -164,37 +166,16 @@ void Model::forward(const BatchView& in, bool training) {
   ctx.step = adam_.steps();
   ctx.features = in.features;
   ctx.feature_stride = spec_.features_per_step();
-  int rows = in.samples * spec_.sequence;
-  for (std::size_t i = 0; i < layers_.size(); ++i) {
-    LayerData d;
-    if (i == 0)
-      d.x_bytes = in.images;
-    else
-      d.x = outputs_[i - 1];
-    d.y = outputs_[i];
-    d.rows = rows;
-    layers_[i]->forward(d, ctx);
-    rows = layers_[i]->output_rows(rows);
-  }
+  return ctx;
 }
 
-void Model::backward(const BatchView& in) {
-  RunContext ctx;
-  ctx.threads = threads_;
-  ctx.training = true;
-  ctx.seed = options_.seed;
-  ctx.step = adam_.steps();
-  ctx.features = in.features;
-  ctx.feature_stride = spec_.features_per_step();
+// Fills layer_data_ for a batch: each layer's input (the camera bytes for the first), output and
+// gradients, and its input row count.
+void Model::describe_batch(const BatchView& in) {
   int rows = in.samples * spec_.sequence;
   for (std::size_t i = 0; i < layers_.size(); ++i) {
-    batch_rows_[i] = rows;
-    rows = layers_[i]->output_rows(rows);
-  }
-  for (std::size_t i = layers_.size(); i-- > 0;) {
-    Layer& l = *layers_[i];
-    if (!l.has_parameters() && !needs_input_grad_[i]) continue;
-    LayerData d;
+    LayerData& d = layer_data_[i];
+    d = LayerData{};
     if (i == 0)
       d.x_bytes = in.images;
     else
@@ -202,8 +183,65 @@ void Model::backward(const BatchView& in) {
     d.y = outputs_[i];
     d.dy = grads_[i];
     d.dx = needs_input_grad_[i] ? grads_[i - 1] : nullptr;
-    d.rows = batch_rows_[i];
-    l.backward(d, ctx);
+    d.rows = rows;
+    rows = layers_[i]->output_rows(rows);
+  }
+}
+
+// Splits the layers into runs: a chain of row layers executed image by image on each thread, or
+// a single layer (a batch layer, or any layer when the batch is smaller than the thread count).
+void Model::plan_runs() {
+  runs_.clear();  // capacity for every layer was reserved when the model was built
+  for (std::size_t i = 0; i < layers_.size();) {
+    std::size_t j = i + 1;
+    if (layers_[i]->row_layer() != nullptr && layer_data_[i].rows >= threads_)
+      while (j < layers_.size() && layers_[j]->row_layer() != nullptr) ++j;
+    runs_.push_back({i, j});
+    i = j;
+  }
+}
+
+void Model::forward(const BatchView& in, bool training) {
+  const RunContext ctx = context(in, training);
+  describe_batch(in);
+  plan_runs();
+  for (const auto& [i, j] : runs_) {
+    if (j == i + 1) {
+      layers_[i]->forward(layer_data_[i], ctx);
+      continue;
+    }
+    for (std::size_t k = i; k < j; ++k) layers_[k]->row_layer()->begin_forward(ctx);
+    parallel_ranges(threads_, layer_data_[i].rows, [&](int tid, int begin, int end) {
+      for (int r = begin; r < end; ++r)
+        for (std::size_t k = i; k < j; ++k)
+          layers_[k]->row_layer()->forward_rows(layer_data_[k], r, r + 1, tid, ctx);
+    });
+  }
+}
+
+bool Model::runs_backward(std::size_t i) const {
+  return layers_[i]->has_parameters() || needs_input_grad_[i];
+}
+
+// The runs of the last forward(), back to front.
+void Model::backward(const BatchView& in) {
+  const RunContext ctx = context(in, true);
+  for (auto run = runs_.rbegin(); run != runs_.rend(); ++run) {
+    const auto [i, j] = *run;
+    if (j == i + 1) {
+      if (runs_backward(i)) layers_[i]->backward(layer_data_[i], ctx);
+      continue;
+    }
+    for (std::size_t k = i; k < j; ++k)
+      if (runs_backward(k)) layers_[k]->row_layer()->begin_backward(ctx);
+    parallel_ranges(threads_, layer_data_[i].rows, [&](int tid, int begin, int end) {
+      for (int r = begin; r < end; ++r)
+        for (std::size_t k = j; k-- > i;)
+          if (runs_backward(k))
+            layers_[k]->row_layer()->backward_rows(layer_data_[k], r, r + 1, tid, ctx);
+    });
+    for (std::size_t k = i; k < j; ++k)
+      if (runs_backward(k)) layers_[k]->row_layer()->end_backward(ctx);
   }
 }
 

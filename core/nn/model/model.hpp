@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/nn/layers/layer.hpp"
@@ -79,6 +80,10 @@ class Model {
   void check_batch(const BatchView& in) const;
   void check_targets(int samples, const float* targets, std::size_t count) const;
   void ensure_capacity(int samples);
+  RunContext context(const BatchView& in, bool training) const;
+  void describe_batch(const BatchView& in);
+  void plan_runs();
+  bool runs_backward(std::size_t i) const;
   void forward(const BatchView& in, bool training);
   void backward(const BatchView& in);
   const float* output() const { return outputs_.back(); }
@@ -97,7 +102,8 @@ class Model {
   int capacity_samples_ = 0;
   int capacity_threads_ = 0;
   std::vector<float*> outputs_, grads_;
-  std::vector<int> batch_rows_;  // input rows of each layer for the current batch
+  std::vector<LayerData> layer_data_;  // each layer's buffers for the current batch
+  std::vector<std::pair<std::size_t, std::size_t>> runs_;  // [first, last) layers run together
 };
 
 }  // namespace e2e::nn
