@@ -66,7 +66,7 @@ struct ConvRun {
 TEST(Conv2dKernels, BackwardMatchesCentralDifferences) {
   for (const ConvGeometry geo :
        {ConvGeometry{7, 9, 3, 4, 3, 2, 2, 1}, ConvGeometry{6, 6, 5, 18, 3, 3, 1, 1},
-        ConvGeometry{9, 11, 2, 3, 5, 5, 2, 2}, ConvGeometry{7, 8, 12, 5, 3, 3, 2, 2},
+        ConvGeometry{9, 11, 2, 3, 5, 5, 2, 2}, ConvGeometry{8, 9, 12, 5, 3, 3, 2, 2},
         ConvGeometry{5, 6, 20, 17, 2, 2, 1, 1}}) {
     ConvRun<double> run(geo);
     std::vector<double> x = random_vector(geo.in_size(), 1);

@@ -94,9 +94,14 @@ void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw
   // dx += dy w, a kernel row at a time: the product's rows (one per output pixel) are added onto
   // their overlapping places in the image in order, which is col2im without a patch buffer. A is
   // one output row of dy, transposed (in L1) so the GEMM reads it column-major.
-  std::fill(dx, dx + g.in_size(), T(0));
+  // Image rows are zeroed just before the first output row that adds to them, while they are
+  // about to be in cache anyway.
   T* dy_t = scratch;
+  int zeroed_rows = 0;
   for (int oy = 0; oy < oh; ++oy) {
+    const int last_row = oy * g.stride_h + g.kernel_h;
+    std::fill(dx + zeroed_rows * in_row, dx + last_row * in_row, T(0));
+    zeroed_rows = last_row;
     const T* row = dy + static_cast<std::size_t>(oy) * ow * oc;
     for (int ox = 0; ox < ow; ++ox)
       for (int o = 0; o < oc; ++o) dy_t[o * ow + ox] = row[ox * oc + o];
@@ -110,6 +115,7 @@ void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw
       gemm(xg);
     }
   }
+  std::fill(dx + zeroed_rows * in_row, dx + g.in_size(), T(0));  // rows no kernel reaches
 }
 
 #define E2E_CONV_INSTANTIATE(T)                                                                \
