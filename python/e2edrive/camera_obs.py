@@ -54,6 +54,14 @@ def observation(frames, measurements, batched=False):
     return obs
 
 
+def check_layout(world, frames):
+    """After a reset: the engine's frame layout must be the buffer's (count, height, width)."""
+    layout = world.camera_layout()
+    if layout != frames.shape[:3]:
+        raise RuntimeError('the world renders %s frames, the buffer holds %s' %
+                           (layout, frames.shape[:3]))
+
+
 def check_options(options):
     bad = [k for k in LAYOUT_KEYS if k in (options or {})]
     if bad:

@@ -131,6 +131,8 @@ class Env:
             camera_obs.check_options(options)
             kwargs.update(options)
         self._world.reset(seed=episode_seed, **kwargs)
+        if self._images is not None:
+            camera_obs.check_layout(self._world, self._images)
         self.seed_in_use = episode_seed
         self._next_seed = next_seed(episode_seed)
         self._events = 0

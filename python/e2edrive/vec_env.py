@@ -102,6 +102,7 @@ class VecEnv:
             w.reset(seed=self._seed + i, **kwargs)
             check(w._lib.e2e_world_observation(w, self._obs[i].ctypes.data_as(fp), OBS_SIZE, None))
             if self._images is not None:
+                camera_obs.check_layout(w, self._images[i])
                 w.render_begin()
         if self._images is not None:
             for i, w in enumerate(self._worlds):
