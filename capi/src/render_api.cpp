@@ -18,23 +18,23 @@ static_assert(E2E_MAX_FRAMES_IN_FLIGHT == e2e::render::Renderer::kMaxFramesInFli
 
 namespace {
 
-// The size-query convention for a picture of `bytes`: false when the caller only asked.
-bool wants_bytes(const uint8_t* buf, size_t cap, size_t* needed, size_t bytes, const char* what) {
+// The size-query convention for a picture of `bytes` with `count` images of height x width:
+// false when the caller only asked. Messages are built only on failure, so that a frame loop
+// allocates nothing.
+bool wants_bytes(const uint8_t* buf, size_t cap, size_t* needed, size_t bytes, int count,
+                 int height, int width) {
   if (needed) *needed = bytes;
   if (buf == nullptr) {
     if (needed == nullptr) fail(ErrorCode::kInvalidArg, "both buf and needed are NULL");
     return false;
   }
   if (cap < bytes) {
-    fail(ErrorCode::kBufferTooSmall, "buf holds " + std::to_string(cap) + " bytes, " + what +
-                                         " needs " + std::to_string(bytes));
+    const std::string shape = (count > 1 ? std::to_string(count) + " x " : std::string()) +
+                              std::to_string(height) + " x " + std::to_string(width) + " x 3";
+    fail(ErrorCode::kBufferTooSmall, "buf holds " + std::to_string(cap) + " bytes, the picture (" +
+                                         shape + ") needs " + std::to_string(bytes));
   }
   return true;
-}
-
-std::string frame_shape(const e2e::capi::WorldCameras& c) {
-  return "the frame (" + std::to_string(c.count()) + " x " + std::to_string(c.height()) + " x " +
-         std::to_string(c.width()) + " x 3)";
 }
 
 }  // namespace
@@ -64,7 +64,8 @@ E2E_API e2e_status_t e2e_world_render_finish(e2e_world_t* world, uint8_t* buf, s
   return api_call("e2e_world_render_finish", [&] {
     e2e_world& w = world_with_episode(world);
     const size_t bytes = w.cameras.frame_bytes();
-    if (!wants_bytes(buf, cap, needed, bytes, frame_shape(w.cameras).c_str())) return;
+    const e2e::capi::WorldCameras& c = w.cameras;
+    if (!wants_bytes(buf, cap, needed, bytes, c.count(), c.height(), c.width())) return;
     w.cameras.finish(std::span(buf, bytes));
   });
 }
@@ -86,9 +87,7 @@ E2E_API e2e_status_t e2e_world_render_chase(e2e_world_t* world, int32_t width, i
                                        std::to_string(width) + " x " + std::to_string(height));
     }
     const size_t bytes = static_cast<size_t>(width) * static_cast<size_t>(height) * 3;
-    const std::string what =
-        "the picture (" + std::to_string(height) + " x " + std::to_string(width) + " x 3)";
-    if (!wants_bytes(buf, cap, needed, bytes, what.c_str())) return;
+    if (!wants_bytes(buf, cap, needed, bytes, 1, height, width)) return;
     w.cameras.chase(w.world, w.snapshot, width, height, std::span(buf, bytes));
   });
 }
