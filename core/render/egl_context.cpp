@@ -5,8 +5,8 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,42 +56,20 @@ std::string egl_error_name(EGLint code) {
   }
 }
 
-// eglInitialize is not reference-counted and eglTerminate ends a display for every user in the
-// process, so renderers in several threads share each display through this count.
-class DisplayRegistry {
- public:
-  static DisplayRegistry& get() {
-    static DisplayRegistry registry;
-    return registry;
-  }
-  // True when the display is (now) initialised; the caller then owns one reference.
-  bool acquire(EGLDisplay display) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    int& count = counts_[display];
-    if (count == 0) {
-      EGLint major = 0, minor = 0;
-      if (eglInitialize(display, &major, &minor) != EGL_TRUE) {
-        counts_.erase(display);
-        return false;
-      }
-    }
-    ++count;
-    return true;
-  }
-  void release(EGLDisplay display) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto it = counts_.find(display);
-    if (it == counts_.end()) return;
-    if (--it->second == 0) {
-      eglTerminate(display);
-      counts_.erase(it);
-    }
-  }
-
- private:
-  std::mutex mutex_;
-  std::map<EGLDisplay, int> counts_;
-};
+// Displays are initialised once per process and never terminated: eglTerminate ends a display for
+// every user in the process (renderers in other threads included), and Mesa unloads its driver
+// there, dropping allocations it never frees and paying the driver load again for the next
+// renderer.
+bool initialize_once(EGLDisplay display) {
+  static std::mutex mutex;
+  static std::set<EGLDisplay> initialized;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (initialized.count(display) != 0) return true;
+  EGLint major = 0, minor = 0;
+  if (eglInitialize(display, &major, &minor) != EGL_TRUE) return false;
+  initialized.insert(display);
+  return true;
+}
 
 struct Attempt {
   EGLDisplay display = EGL_NO_DISPLAY;
@@ -99,27 +77,24 @@ struct Attempt {
   std::string failure;  // empty on success
 };
 
-// A 3.3 core context without a surface on an initialised display; the display's reference is
-// released again on failure.
+// A 3.3 core context without a surface, initialising the display first.
 Attempt create_context(EGLDisplay display, const std::string& what) {
   Attempt a;
   if (display == EGL_NO_DISPLAY) {
     a.failure = what + ": no display (" + egl_error_name(eglGetError()) + ")";
     return a;
   }
-  if (!DisplayRegistry::get().acquire(display)) {
+  if (!initialize_once(display)) {
     a.failure = what + ": eglInitialize failed (" + egl_error_name(eglGetError()) + ")";
     return a;
   }
   const char* ext = eglQueryString(display, EGL_EXTENSIONS);
   if (!has_extension(ext, "EGL_KHR_surfaceless_context")) {
     a.failure = what + ": no EGL_KHR_surfaceless_context";
-    DisplayRegistry::get().release(display);
     return a;
   }
   if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
     a.failure = what + ": no desktop OpenGL client API (eglBindAPI)";
-    DisplayRegistry::get().release(display);
     return a;
   }
   EGLConfig config = EGL_NO_CONFIG_KHR;
@@ -129,7 +104,6 @@ Attempt create_context(EGLDisplay display, const std::string& what) {
     EGLint n = 0;
     if (eglChooseConfig(display, want, &config, 1, &n) != EGL_TRUE || n < 1) {
       a.failure = what + ": no OpenGL-renderable EGL config";
-      DisplayRegistry::get().release(display);
       return a;
     }
   }
@@ -143,7 +117,6 @@ Attempt create_context(EGLDisplay display, const std::string& what) {
   EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
   if (context == EGL_NO_CONTEXT) {
     a.failure = what + ": no OpenGL 3.3 core context (" + egl_error_name(eglGetError()) + ")";
-    DisplayRegistry::get().release(display);
     return a;
   }
   a.display = display;
@@ -302,7 +275,6 @@ EglContext::~EglContext() {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   }
   eglDestroyContext(display_, context_);
-  DisplayRegistry::get().release(display_);
 }
 
 EglContext::Current::Current(const EglContext& context)
