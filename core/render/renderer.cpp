@@ -57,10 +57,12 @@ struct GlState {
   GlState(const SceneMeshes& meshes, const RendererOptions& options, int target_width,
           int target_height, bool software)
       : scene(meshes),
-        shadow(std::max(1, options.shadow_map_size), options.shadow_extent_m),
         ring(Renderer::kMaxFramesInFlight, target_width, target_height, software),
         uniforms(make_buffer()),
         empty_vao(make_vertex_array()) {
+    for (int i = 0; i <= Renderer::kMaxFramesInFlight; ++i) {
+      shadows.emplace_back(std::max(1, options.shadow_map_size), options.shadow_extent_m);
+    }
     GLint align = 256;
     glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &align);
     camera_stride = (sizeof(CameraBlock) + static_cast<std::size_t>(align) - 1) /
@@ -71,7 +73,10 @@ struct GlState {
 
   ScenePrograms programs;
   GpuScene scene;
-  ShadowMap shadow;
+  // One shadow map per frame slot and one for render_view: a frame in flight still samples its
+  // own while the next is drawn (on llvmpipe, drawing into a texture that a queued frame reads
+  // would wait for that frame).
+  std::vector<ShadowMap> shadows;
   FrameRing ring;
   GlBuffer uniforms;
   GlVertexArray empty_vao;  // the sky's grid has no attributes
@@ -114,7 +119,7 @@ struct Renderer::Impl {
   // Draws the cameras of `views` into `target` side by side, with the vehicles already set.
   void draw(const std::vector<CameraView>& views, const std::vector<Viewport>& vps,
             const world::WorldSnapshot& snapshot, const world::VehicleSnapshot& carrier,
-            const RenderTarget& target) {
+            const RenderTarget& target, const ShadowMap& shadow) {
     GlState& g = *gl;
     const bool shadows = options.shadow_map_size > 0 && look.shadow_strength > 0;
     const Eigen::Matrix3d body = rotation_of(carrier.pose);
@@ -122,7 +127,7 @@ struct Renderer::Impl {
                                  carrier.pose.position.z);
     const Eigen::Vector3d focus =
         origin + kShadowLead * options.shadow_extent_m * body.col(0).normalized();
-    const Eigen::Matrix4d light = g.shadow.light_view_projection(look.sun_direction, focus);
+    const Eigen::Matrix4d light = shadow.light_view_projection(look.sun_direction, focus);
 
     FrameBlock frame = make_frame_block(look, ShadowMap::texture_matrix(light),
                                         shadows ? look.shadow_strength : 0.0f);
@@ -160,8 +165,8 @@ struct Renderer::Impl {
     stats.triangles_drawn = 0;
 
     if (shadows) {
-      g.shadow.bind_for_writing();
-      glViewport(0, 0, g.shadow.size(), g.shadow.size());
+      shadow.bind_for_writing();
+      glViewport(0, 0, shadow.size(), shadow.size());
       glDisable(GL_SCISSOR_TEST);
       glClear(GL_DEPTH_BUFFER_BIT);
       glEnable(GL_POLYGON_OFFSET_FILL);
@@ -182,7 +187,7 @@ struct Renderer::Impl {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_SCISSOR_TEST);
     glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-    glBindTexture(GL_TEXTURE_2D, g.shadow.texture());
+    glBindTexture(GL_TEXTURE_2D, shadow.texture());
     g.scene.bind_textures();
     for (std::size_t i = 0; i < views.size(); ++i) {
       const Viewport& vp = vps[i];
@@ -259,7 +264,7 @@ void Renderer::begin_frame(const world::WorldSnapshot& snapshot) {
   EglContext::Current current(m.context);
   const RenderTarget& target = m.gl->ring.next_target();
   m.gl->scene.set_vehicles(snapshot.vehicles, ego.id);
-  m.draw(m.rig_views, m.viewports, snapshot, ego, target);
+  m.draw(m.rig_views, m.viewports, snapshot, ego, target, m.gl->shadows[m.gl->ring.next_slot()]);
   m.gl->ring.submit();
 }
 
@@ -310,7 +315,8 @@ void Renderer::render_view(const CameraSpec& camera, const world::WorldSnapshot&
   }
   g.scene.set_vehicles(snapshot.vehicles, -1);
   const Viewport vp{0, camera.width, camera.height};
-  m.draw({place_camera(camera, carrier.pose)}, {vp}, snapshot, carrier, *g.view_target);
+  m.draw({place_camera(camera, carrier.pose)}, {vp}, snapshot, carrier, *g.view_target,
+         g.shadows.back());
   g.staging.resize(static_cast<std::size_t>(camera.width) * camera.height * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, g.view_target->framebuffer());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
