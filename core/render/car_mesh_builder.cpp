@@ -55,7 +55,7 @@ void extrude_profile(MeshData& m, const std::vector<XZ>& p, float hy, Rgb8 side_
 // A wheel: a cylinder about the y axis, its tread and its outer face (a grey hub fading to the
 // black tyre).
 void add_wheel(MeshData& m, float x, float y_inner, float y_outer, float z, float r) {
-  constexpr int kSides = 8;
+  constexpr int kSides = 6;
   const float step = 2.0f * std::numbers::pi_v<float> / kSides;
   const float out = y_outer > y_inner ? 1.0f : -1.0f;
   const std::uint32_t hub = m.add(make_vertex({x, y_outer, z}, {0, out, 0}, kHub, Surface::kMatte));

@@ -22,4 +22,12 @@ bool Frustum::intersects(const Aabb& box) const {
   return true;
 }
 
+bool Frustum::intersects_sphere(const Eigen::Vector3d& c, double radius) const {
+  for (const Eigen::Vector4d& p : planes_) {
+    const double n = p.head<3>().norm();
+    if (p.head<3>().dot(c) + p.w() < -radius * n) return false;
+  }
+  return true;
+}
+
 }  // namespace e2e::render

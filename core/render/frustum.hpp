@@ -13,6 +13,7 @@ class Frustum {
   explicit Frustum(const Eigen::Matrix4d& view_projection);
   // False only when the box lies wholly outside one plane (conservative).
   bool intersects(const Aabb& box) const;
+  bool intersects_sphere(const Eigen::Vector3d& center, double radius) const;
 
  private:
   std::array<Eigen::Vector4d, 6> planes_;  // inside where dot(plane, (p, 1)) >= 0

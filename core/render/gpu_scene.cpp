@@ -60,6 +60,22 @@ void texture_2d(GLuint tex, GLenum internal, int w, int h, GLenum format, const 
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
+// Instance attributes 4..7 of the bound vertex array from the bound array buffer at `base`.
+void set_instance_attributes(std::size_t base) {
+  const auto stride = static_cast<GLsizei>(sizeof(VehicleInstance));
+  const std::size_t offsets[4] = {
+      offsetof(VehicleInstance, position), offsetof(VehicleInstance, rotation),
+      offsetof(VehicleInstance, scale), offsetof(VehicleInstance, color)};
+  for (GLuint i = 0; i < 4; ++i) {
+    const void* at = reinterpret_cast<const void*>(base + offsets[i]);
+    if (i < 3) {
+      glVertexAttribPointer(4 + i, 4, GL_FLOAT, GL_FALSE, stride, at);
+    } else {
+      glVertexAttribPointer(4 + i, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, at);
+    }
+  }
+}
+
 }  // namespace
 
 GpuScene::GpuScene(const SceneMeshes& meshes)
@@ -88,19 +104,9 @@ GpuScene::GpuScene(const SceneMeshes& meshes)
 
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
   glBufferData(GL_ARRAY_BUFFER, sizeof(VehicleInstance), nullptr, GL_STREAM_DRAW);
-  const auto stride = static_cast<GLsizei>(sizeof(VehicleInstance));
-  const std::size_t offsets[4] = {
-      offsetof(VehicleInstance, position), offsetof(VehicleInstance, rotation),
-      offsetof(VehicleInstance, scale), offsetof(VehicleInstance, color)};
+  set_instance_attributes(0);
   for (GLuint i = 0; i < 4; ++i) {
     glEnableVertexAttribArray(4 + i);
-    if (i < 3) {
-      glVertexAttribPointer(4 + i, 4, GL_FLOAT, GL_FALSE, stride,
-                            reinterpret_cast<const void*>(offsets[i]));
-    } else {
-      glVertexAttribPointer(4 + i, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
-                            reinterpret_cast<const void*>(offsets[i]));
-    }
     glVertexAttribDivisor(4 + i, 1);
   }
   glBindVertexArray(0);
@@ -119,9 +125,10 @@ GpuScene::GpuScene(const SceneMeshes& meshes)
   offsets_.reserve(tiles_.size());
 }
 
-void GpuScene::set_vehicles(const std::vector<world::VehicleSnapshot>& vehicles, int skip_id) {
-  instance_bytes_.clear();
-  instances_ = 0;
+void GpuScene::set_vehicles(const std::vector<world::VehicleSnapshot>& vehicles, int skip_id,
+                            const std::vector<Frustum>& passes) {
+  candidates_.clear();
+  spheres_.clear();
   for (const world::VehicleSnapshot& v : vehicles) {
     if (v.id == skip_id) continue;
     VehicleInstance inst;
@@ -146,8 +153,26 @@ void GpuScene::set_vehicles(const std::vector<world::VehicleSnapshot>& vehicles,
     inst.color[2] = v.color[2];
     inst.color[3] = 255;
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(&inst);
-    instance_bytes_.insert(instance_bytes_.end(), bytes, bytes + sizeof inst);
-    ++instances_;
+    candidates_.insert(candidates_.end(), bytes, bytes + sizeof inst);
+    const double radius = 0.5 * std::sqrt(v.dimensions.length * v.dimensions.length +
+                                          v.dimensions.width * v.dimensions.width +
+                                          v.dimensions.height * v.dimensions.height);
+    // The sphere around the body, wherever the pose tilts it.
+    spheres_.push_back({v.pose.position.x, v.pose.position.y,
+                        v.pose.position.z + 0.5 * v.dimensions.height, radius + 0.5});
+  }
+  instance_bytes_.clear();
+  pass_instances_.clear();
+  for (const Frustum& f : passes) {
+    const std::size_t first = instance_bytes_.size() / sizeof(VehicleInstance);
+    for (std::size_t i = 0; i < spheres_.size(); ++i) {
+      const auto& [x, y, z, r] = spheres_[i];
+      if (!f.intersects_sphere({x, y, z}, r)) continue;
+      const auto* src = candidates_.data() + i * sizeof(VehicleInstance);
+      instance_bytes_.insert(instance_bytes_.end(), src, src + sizeof(VehicleInstance));
+    }
+    const std::size_t count = instance_bytes_.size() / sizeof(VehicleInstance) - first;
+    pass_instances_.push_back({first, static_cast<GLsizei>(count)});
   }
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
   glBufferData(GL_ARRAY_BUFFER,
@@ -180,10 +205,23 @@ std::size_t GpuScene::draw_tiles(Part part) {
   std::size_t indices = 0;
   for (const auto& [d, i] : order_) {
     const TileRange& t = tiles_[i];
-    const std::uint32_t first = part == Part::kFlat ? t.first + t.solids : t.first;
-    const std::uint32_t count = part == Part::kCasters      ? t.casters
-                                : part == Part::kStructures ? t.solids
-                                                            : t.total - t.solids;
+    std::uint32_t first = t.first, count = 0;
+    switch (part) {
+      case Part::kCasters:
+        count = t.casters;
+        break;
+      case Part::kStructures:
+        count = t.solids;
+        break;
+      case Part::kSidewalks:
+        first += t.solids;
+        count = t.sidewalks;
+        break;
+      case Part::kFlat:
+        first += t.solids + t.sidewalks;
+        count = t.total - t.solids - t.sidewalks;
+        break;
+    }
     if (count == 0) continue;
     indices += count;
     counts_.push_back(static_cast<GLsizei>(count));
@@ -202,11 +240,16 @@ void GpuScene::draw_signs() const {
   glDrawElements(GL_TRIANGLES, sign_indices_, GL_UNSIGNED_INT, nullptr);
 }
 
-std::size_t GpuScene::draw_vehicles() const {
-  if (instances_ == 0) return 0;
+std::size_t GpuScene::draw_vehicles(std::size_t pass) const {
+  const auto [first, count] = pass_instances_[pass];
+  if (count == 0) return 0;
   glBindVertexArray(car_vao_.get());
-  glDrawElementsInstanced(GL_TRIANGLES, car_indices_, GL_UNSIGNED_INT, nullptr, instances_);
-  return static_cast<std::size_t>(car_indices_) / 3 * static_cast<std::size_t>(instances_);
+  // OpenGL 3.3 has no base instance: the pass's range is selected by the attribute offsets.
+  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
+  set_instance_attributes(first * sizeof(VehicleInstance));
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glDrawElementsInstanced(GL_TRIANGLES, car_indices_, GL_UNSIGNED_INT, nullptr, count);
+  return static_cast<std::size_t>(car_indices_) / 3 * static_cast<std::size_t>(count);
 }
 
 void GpuScene::bind_textures() const {

@@ -3,6 +3,7 @@
 // with a per-frame instance buffer, and the sky's noise texture. Draw calls assume the caller
 // bound the matching program and the frame's uniform blocks.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,20 +18,22 @@ class GpuScene {
  public:
   explicit GpuScene(const SceneMeshes& meshes);
 
-  // Replaces the vehicle instances; the vehicle with id `skip_id` is left out (-1: none). The
-  // buffer is orphaned, so frames still being drawn keep their copy.
-  void set_vehicles(const std::vector<world::VehicleSnapshot>& vehicles, int skip_id);
+  // Uploads the vehicles each pass of a frame sees: for every frustum (pass), the instances whose
+  // bounding sphere it meets, in one buffer (orphaned, so frames still being drawn keep their
+  // copy). The vehicle with id `skip_id` is left out (-1: none).
+  void set_vehicles(const std::vector<world::VehicleSnapshot>& vehicles, int skip_id,
+                    const std::vector<Frustum>& passes);
 
   // Which part of each tile a draw takes.
-  enum class Part { kCasters, kStructures, kFlat };
+  enum class Part { kCasters, kStructures, kSidewalks, kFlat };
   // Picks the tiles the frustum meets, nearest first (so early depth rejects what lies behind);
   // returns how many.
   int cull_tiles(const Frustum& frustum, const Eigen::Vector3d& eye);
   // One multi-draw of a part of the tiles last culled; returns the triangles drawn.
   std::size_t draw_tiles(Part part);
   void draw_signs() const;
-  // Returns the triangles drawn.
-  std::size_t draw_vehicles() const;
+  // The vehicles pass `pass` sees; returns the triangles drawn.
+  std::size_t draw_vehicles(std::size_t pass) const;
 
   void bind_textures() const;  // atlas and noise on their units
 
@@ -42,13 +45,16 @@ class GpuScene {
   std::size_t static_indices_ = 0;
   GlVertexArray static_vao_, sign_vao_, car_vao_;
   GlBuffer static_vbo_, static_ibo_, sign_vbo_, sign_ibo_, car_vbo_, car_ibo_, instance_vbo_;
-  GLsizei sign_indices_ = 0, car_indices_ = 0, instances_ = 0;
+  GLsizei sign_indices_ = 0, car_indices_ = 0;
+  std::vector<std::pair<std::size_t, GLsizei>> pass_instances_;  // first instance, count
   GlTexture atlas_, noise_;
   // Reused per draw, so drawing does not allocate.
   std::vector<std::pair<double, std::size_t>> order_;  // culled tiles by distance
   std::vector<GLsizei> counts_;
   std::vector<const void*> offsets_;
   std::vector<std::uint8_t> instance_bytes_;
+  std::vector<std::uint8_t> candidates_;        // instances of all vehicles, before culling
+  std::vector<std::array<double, 4>> spheres_;  // their bounds: centre, radius
 };
 
 }  // namespace e2e::render

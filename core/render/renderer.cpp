@@ -116,10 +116,11 @@ struct Renderer::Impl {
     gl.reset();
   }
 
-  // Draws the cameras of `views` into `target` side by side, with the vehicles already set.
+  // Draws the cameras of `views` into `target` side by side; the vehicle with id `skip_id` (the
+  // one the cameras ride on, -1: none) is left out.
   void draw(const std::vector<CameraView>& views, const std::vector<Viewport>& vps,
             const world::WorldSnapshot& snapshot, const world::VehicleSnapshot& carrier,
-            const RenderTarget& target, const ShadowMap& shadow) {
+            int skip_id, const RenderTarget& target, const ShadowMap& shadow) {
     GlState& g = *gl;
     const bool shadows = options.shadow_map_size > 0 && look.shadow_strength > 0;
     const Eigen::Matrix3d body = rotation_of(carrier.pose);
@@ -128,6 +129,10 @@ struct Renderer::Impl {
     const Eigen::Vector3d focus =
         origin + kShadowLead * options.shadow_extent_m * body.col(0).normalized();
     const Eigen::Matrix4d light = shadow.light_view_projection(look.sun_direction, focus);
+    frustums.clear();
+    for (const CameraView& v : views) frustums.emplace_back(v.view_projection());
+    frustums.emplace_back(light);  // the sun's pass last
+    g.scene.set_vehicles(snapshot.vehicles, skip_id, frustums);
 
     FrameBlock frame = make_frame_block(look, ShadowMap::texture_matrix(light),
                                         shadows ? look.shadow_strength : 0.0f);
@@ -173,10 +178,10 @@ struct Renderer::Impl {
       glPolygonOffset(1.5f, 2.0f);
       bind_camera(views.size());
       glUseProgram(g.programs.depth_statics.get());
-      stats.tiles_drawn += g.scene.cull_tiles(Frustum(light), focus);
+      stats.tiles_drawn += g.scene.cull_tiles(frustums.back(), focus);
       stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kCasters);
       glUseProgram(g.programs.depth_vehicles.get());
-      stats.triangles_drawn += g.scene.draw_vehicles();
+      stats.triangles_drawn += g.scene.draw_vehicles(views.size());
       glDisable(GL_POLYGON_OFFSET_FILL);
     }
 
@@ -194,16 +199,18 @@ struct Renderer::Impl {
       glViewport(vp.x, 0, vp.width, vp.height);
       glScissor(vp.x, 0, vp.width, vp.height);
       bind_camera(i);
-      stats.tiles_drawn +=
-          g.scene.cull_tiles(Frustum(views[i].view_projection()), views[i].position);
+      stats.tiles_drawn += g.scene.cull_tiles(frustums[i], views[i].position);
       // Solids before the flat layers: they hide much of the street behind them.
       glUseProgram(g.programs.structures.get());
       stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kStructures);
       glUseProgram(g.programs.vehicles.get());
-      stats.triangles_drawn += g.scene.draw_vehicles();
+      stats.triangles_drawn += g.scene.draw_vehicles(i);
       glUseProgram(g.programs.signs.get());
       g.scene.draw_signs();
-      glUseProgram(look.wetness > 0 ? g.programs.wet_ground.get() : g.programs.ground.get());
+      const bool wet = look.wetness > 0;
+      glUseProgram(wet ? g.programs.wet_sidewalks.get() : g.programs.sidewalks.get());
+      stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kSidewalks);
+      glUseProgram(wet ? g.programs.wet_ground.get() : g.programs.ground.get());
       stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kFlat);
       // The sky last, only where nothing was drawn.
       glDepthFunc(GL_LEQUAL);
@@ -222,7 +229,9 @@ struct Renderer::Impl {
   RendererOptions options;
   EglContext context;
   std::vector<Viewport> viewports;
-  std::vector<CameraView> rig_views;  // of the frame being begun, kept to reuse its storage
+  // Of the frame being drawn, kept to reuse their storage.
+  std::vector<CameraView> rig_views;
+  std::vector<Frustum> frustums;
   WeatherLook look;
   RenderStats stats;
   std::optional<GlState> gl;  // last: destroyed first, with the context current
@@ -263,8 +272,8 @@ void Renderer::begin_frame(const world::WorldSnapshot& snapshot) {
   for (const CameraSpec& c : m.options.cameras) m.rig_views.push_back(place_camera(c, ego.pose));
   EglContext::Current current(m.context);
   const RenderTarget& target = m.gl->ring.next_target();
-  m.gl->scene.set_vehicles(snapshot.vehicles, ego.id);
-  m.draw(m.rig_views, m.viewports, snapshot, ego, target, m.gl->shadows[m.gl->ring.next_slot()]);
+  m.draw(m.rig_views, m.viewports, snapshot, ego, ego.id, target,
+         m.gl->shadows[m.gl->ring.next_slot()]);
   m.gl->ring.submit();
 }
 
@@ -313,9 +322,8 @@ void Renderer::render_view(const CameraSpec& camera, const world::WorldSnapshot&
       g.view_target->height() != camera.height) {
     g.view_target.emplace(camera.width, camera.height);
   }
-  g.scene.set_vehicles(snapshot.vehicles, -1);
   const Viewport vp{0, camera.width, camera.height};
-  m.draw({place_camera(camera, carrier.pose)}, {vp}, snapshot, carrier, *g.view_target,
+  m.draw({place_camera(camera, carrier.pose)}, {vp}, snapshot, carrier, -1, *g.view_target,
          g.shadows.back());
   g.staging.resize(static_cast<std::size_t>(camera.width) * camera.height * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, g.view_target->framebuffer());

@@ -21,6 +21,8 @@ ScenePrograms::ScenePrograms()
     : structures(scene("structures", SceneProgram::kStructures)),
       ground(scene("ground", SceneProgram::kGround)),
       wet_ground(scene("wet ground", SceneProgram::kWetGround)),
+      sidewalks(scene("sidewalks", SceneProgram::kSidewalks)),
+      wet_sidewalks(scene("wet sidewalks", SceneProgram::kWetSidewalks)),
       vehicles(scene("vehicles", SceneProgram::kVehicles)),
       signs(scene("signs", SceneProgram::kSigns)),
       depth_statics("shadow (static)", depth_vertex_source(false), depth_fragment_source(), kBlocks,

@@ -9,6 +9,7 @@ struct ScenePrograms {
 
   GlProgram structures;                     // solids of the tiled static mesh
   GlProgram ground, wet_ground;             // its flat layers, dry and wet
+  GlProgram sidewalks, wet_sidewalks;       // its sidewalks
   GlProgram vehicles;                       // instanced cars
   GlProgram signs;                          // textured sign faces
   GlProgram depth_statics, depth_vehicles;  // the shadow pass

@@ -174,7 +174,7 @@ void main() {
     gloss = 0.35 * window;
   }
 #endif
-#ifdef GROUND
+#ifdef SLABS
   if (s == S_SIDEWALK) {
     vec2 slab = abs(fract(v_uv * 0.6667) - 0.5);
     vec2 fw = fwidth(v_uv * 0.6667);
@@ -278,12 +278,12 @@ std::string define(bool on, const char* name) {
 
 // The variant's switches, shared by its vertex and fragment shader.
 std::string defines(SceneProgram p) {
-  const bool ground = p == SceneProgram::kGround || p == SceneProgram::kWetGround;
-  const bool glossy = p == SceneProgram::kStructures || p == SceneProgram::kWetGround ||
-                      p == SceneProgram::kVehicles;
+  const bool wet = p == SceneProgram::kWetGround || p == SceneProgram::kWetSidewalks;
+  const bool slabs = p == SceneProgram::kSidewalks || p == SceneProgram::kWetSidewalks;
+  const bool glossy = p == SceneProgram::kStructures || p == SceneProgram::kVehicles || wet;
   return define(p == SceneProgram::kVehicles, "INSTANCED") +
-         define(p == SceneProgram::kStructures, "FACADES") + define(ground, "GROUND") +
-         define(p == SceneProgram::kWetGround, "WET") + define(glossy, "GLOSSY") +
+         define(p == SceneProgram::kStructures, "FACADES") + define(slabs, "SLABS") +
+         define(wet, "WET") + define(glossy, "GLOSSY") +
          define(p == SceneProgram::kSigns, "TEXTURED");
 }
 

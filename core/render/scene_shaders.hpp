@@ -19,10 +19,12 @@ inline constexpr int kMaxLights = kLightWords * 16;
 // of a shader costs every pixel, so each program carries only the looks its surfaces need.
 enum class SceneProgram {
   kStructures,  // static solids: facades with windows, roofs, posts, lamps
-  kGround,      // static flat layers: paint, sidewalks, roads, the ground
+  kGround,      // static flat layers: paint, roads, the ground
   kWetGround,   // the same with wet darkening and sky reflections
-  kVehicles,    // the car model, one instance per vehicle, glossy paint and glass
-  kSigns,       // sign faces, textured from the atlas
+  kSidewalks,   // sidewalks, with their slab joints
+  kWetSidewalks,
+  kVehicles,  // the car model, one instance per vehicle, glossy paint and glass
+  kSigns,     // sign faces, textured from the atlas
 };
 
 std::string scene_vertex_source(SceneProgram program);

@@ -57,6 +57,7 @@ MergedMesh TiledMeshBuilder::merge() const {
     };
     range.casters = count(Layer::kCaster);
     range.solids = range.casters + count(Layer::kDetail);
+    range.sidewalks = count(Layer::kSidewalk);
     range.total = static_cast<std::uint32_t>(m.indices.size()) - range.first;
     if (range.total > 0) m.tiles.push_back(range);
   }

@@ -3,8 +3,9 @@
 // frustum meets. Every triangle goes to the tile of its centroid; a tile's bounding box covers its
 // triangles. In the merged buffers each tile's indices are contiguous: shadow casters (buildings,
 // posts) first, so the shadow pass draws just that prefix, then the flat layers from the top
-// down (paint, sidewalks, roads, the ground), so that early depth testing rejects what lies
-// beneath instead of shading it twice.
+// down (sidewalks, paint, roads, the ground), so that early depth testing rejects what lies
+// beneath instead of shading it twice. Sidewalks come apart from the rest because they have a
+// program of their own.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -25,8 +26,8 @@ struct Aabb {
 enum class Layer : std::uint8_t {
   kCaster = 0,  // solids that cast sun shadows
   kDetail,      // small flat things on solids (lamps)
-  kPaint,       // lane marks, stop lines
   kSidewalk,
+  kPaint,  // lane marks, stop lines
   kRoad,
   kGround,
   kCount
@@ -34,10 +35,11 @@ enum class Layer : std::uint8_t {
 
 struct TileRange {
   Aabb bounds;
-  std::uint32_t first = 0;    // index of its first index in the merged index buffer
-  std::uint32_t casters = 0;  // index count of its shadow casters, which come first
-  std::uint32_t solids = 0;   // index count of casters and details (the structures)
-  std::uint32_t total = 0;    // index count of the whole tile (structures, then flat layers)
+  std::uint32_t first = 0;      // index of its first index in the merged index buffer
+  std::uint32_t casters = 0;    // index count of its shadow casters, which come first
+  std::uint32_t solids = 0;     // index count of casters and details (the structures)
+  std::uint32_t sidewalks = 0;  // index count of the sidewalks, after the structures
+  std::uint32_t total = 0;      // index count of the whole tile
 };
 
 struct MergedMesh {
