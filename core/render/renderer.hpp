@@ -6,10 +6,10 @@
 //   world::StaticScene scene = world::build_static_scene(network, seed);
 //   render::Renderer renderer(network, scene);           // the paper's three cameras
 //   renderer.set_weather(world::weather_by_name("ClearNoon"));
-//   renderer.begin_frame(snapshot);   // issues the draws and an asynchronous readback
+//   renderer.begin_frame(snapshot);   // issues the draws (and, on a GPU, the readback)
 //   ... step the simulation while the rasteriser works ...
 //   renderer.finish_frame(images);    // waits, then copies left/center/right into `images`
-// or simply renderer.render(snapshot, images).
+// or simply renderer.render(snapshot, images). See frame_ring.hpp for where the readback runs.
 //
 // Images are height x width x 3 uint8 RGB, row 0 at the top, one per camera in rig order, each
 // exactly image_bytes(i) long. All cameras of the rig render into one framebuffer side by side
@@ -18,7 +18,9 @@
 //
 // The ego is the snapshot vehicle marked `ego`; rig cameras ride on it and do not see its body.
 // render_view() draws any other camera (e.g. chase_camera()) on a chosen vehicle, body included,
-// synchronously; it does not disturb frames in flight.
+// synchronously; it does not disturb frames in flight. Traffic-light lamps show
+// snapshot.lights[i] for RoadNetwork::traffic_lights()[i] (dark where the vector is shorter).
+// Drawing is deterministic: the same snapshot and weather give the same bytes, on one machine.
 //
 // Threads: a renderer owns its EGL context; use it from one thread at a time. Renderers in
 // different threads run at once. Errors: Error(kRender) for EGL/OpenGL failures (see
