@@ -200,3 +200,24 @@ def test_unknown_weather_is_an_engine_error(tmp_path):
     with pytest.raises(E2EError) as e:
         collect(str(tmp_path / 'r'), town='town2', observations=5, weathers=['Sunny'])
     assert e.value.status_name == 'E2E_ERR_INVALID_ARG' and 'Sunny' in str(e.value)
+
+
+def test_ctrl_c_cancels_cleanly(tmp_path):
+    rec = str(tmp_path / 'rec')
+    proc = subprocess.Popen(cli_cmd('collect', '--town', 'town2', '--observations', '400',
+                                    '--episode-frames', '100', '--jobs', '2', '--out', rec),
+                            env=cli_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and not (os.path.isdir(rec) and
+                                          any(d.startswith('.tmp-') for d in os.listdir(rec))):
+        time.sleep(0.02)
+    time.sleep(0.3)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert 'interrupted' in err
+    for d in os.listdir(rec):
+        assert not d.startswith('.tmp-')
+        if os.path.isdir(os.path.join(rec, d)):
+            assert os.path.exists(os.path.join(rec, d, 'meta.json'))

@@ -10,6 +10,8 @@ A campaign can be interrupted (Ctrl-C, a kill) and rerun with the same arguments
 are kept, unfinished ones are recorded again."""
 import ctypes as C
 import json
+import signal
+import threading
 
 from . import _capi
 from ._handle import Handle
@@ -26,19 +28,37 @@ def _struct(cls, default_fn):
     return v
 
 
-def _progress_callback(progress):
-    """A C progress callback around progress(done, total, message) -> truthy to cancel. Ctrl-C
-    while the engine works arrives in the callback; it cancels the work cleanly."""
-    interrupted = []
+class _Cancellable:
+    """A C progress callback around progress(done, total, message) -> truthy to cancel, with Ctrl-C
+    turned into a clean cancel: while the engine works, SIGINT only sets a flag (Python runs the
+    handler in the callback, where an exception could not propagate), and the callback answers
+    non-zero so the engine stops, removes what is incomplete and returns."""
 
-    def callback_fn(_user, pr):
-        v = pr.contents
-        try:
-            return 1 if progress(v.done, v.total, v.message.decode()) else 0
-        except KeyboardInterrupt:
-            interrupted.append(True)
+    def __init__(self, progress):
+        self.progress, self.interrupted, self._old = progress, False, None
+        self.callback = _capi.PROGRESS_FN(self._call)
+
+    def _call(self, _user, pr):
+        if self.interrupted:
             return 1
-    return _capi.PROGRESS_FN(callback_fn), interrupted
+        if self.progress is None:
+            return 0
+        v = pr.contents
+        return 1 if self.progress(v.done, v.total, v.message.decode()) else 0
+
+    def _on_sigint(self, _signum, _frame):
+        self.interrupted = True
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            self._old = signal.signal(signal.SIGINT, self._on_sigint)
+        return self
+
+    def __exit__(self, *exc):
+        if self._old is not None:
+            signal.signal(signal.SIGINT, self._old)
+        if self.interrupted:  # the engine's "cancelled" error, or none if it had just finished
+            raise KeyboardInterrupt
 
 
 def _json_out(fn, *args):
@@ -72,16 +92,11 @@ def collect(out, town='town1', observations=1000, weathers=PAPER_WEATHERS, vehic
     p.route_length_m = float(route_length_m)
     p.png_threads, p.png_compression = int(png_threads), int(png_compression)
     p.shadow_map_size = int(shadow_map_size)
-    interrupted = []
-    if progress is not None:
-        callback, interrupted = _progress_callback(progress)
-        p.progress = callback
     r = _capi.CollectResult()
     r.struct_size = C.sizeof(r)
-    status = lib.e2e_collect_run(C.byref(p), C.byref(r))
-    if interrupted:
-        raise KeyboardInterrupt
-    check(status)
+    with _Cancellable(progress) as cancel:
+        p.progress = cancel.callback
+        check(lib.e2e_collect_run(C.byref(p), C.byref(r)))
     return {'episodes': r.episodes, 'observations': r.observations,
             'recorded_episodes': r.recorded_episodes,
             'recorded_observations': r.recorded_observations,
