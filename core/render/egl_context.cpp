@@ -71,6 +71,20 @@ bool initialize_once(EGLDisplay display) {
   return true;
 }
 
+// Binds desktop OpenGL for a scope and rebinds what the thread had (EGL binds APIs per thread).
+class OpenGlApiScope {
+ public:
+  OpenGlApiScope() : previous_(eglQueryAPI()) { ok_ = eglBindAPI(EGL_OPENGL_API) == EGL_TRUE; }
+  ~OpenGlApiScope() { eglBindAPI(previous_); }
+  OpenGlApiScope(const OpenGlApiScope&) = delete;
+  OpenGlApiScope& operator=(const OpenGlApiScope&) = delete;
+  bool ok() const { return ok_; }
+
+ private:
+  EGLenum previous_;
+  bool ok_ = false;
+};
+
 struct Attempt {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
@@ -93,7 +107,8 @@ Attempt create_context(EGLDisplay display, const std::string& what) {
     a.failure = what + ": no EGL_KHR_surfaceless_context";
     return a;
   }
-  if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
+  const OpenGlApiScope api;
+  if (!api.ok()) {
     a.failure = what + ": no desktop OpenGL client API (eglBindAPI)";
     return a;
   }
