@@ -19,12 +19,21 @@ def _candidates():
         yield os.path.join(_repo, build, 'capi', 'libe2edrive.so')
 
 
+def _tune_llvmpipe():
+    """Mesa's llvmpipe lets a context hold only two scenes at once; with a rasteriser thread per
+    core the cameras of one frame wait for the shadow pass of the last. Twice as many threads as
+    cores keeps the cores busy (docs/RENDER.md). Only a default: a user's LP_NUM_THREADS wins, and
+    llvmpipe's output does not depend on its thread count."""
+    os.environ.setdefault('LP_NUM_THREADS', str(2 * (os.cpu_count() or 1)))
+
+
 def load():
     """The loaded library (once per process). Raises OSError naming the paths it tried, or
     ImportError when the library's ABI version differs from this package's."""
     global _lib
     if _lib is not None:
         return _lib
+    _tune_llvmpipe()
     tried = []
     for path in _candidates():
         tried.append(path)
