@@ -91,14 +91,23 @@ TEST(ModelTraining, EveryKernelPathTrainsAlike) {
   }
 }
 
-TEST(ModelTraining, BatchOneInferenceSplitsRowsAcrossThreadsExactly) {
-  Model one(resolve_model_spec("cnn"), options(2, 1)),
-      two(resolve_model_spec("cnn"), options(2, 2));
-  const Inputs in = make_inputs(one, 1, 5);
-  std::vector<float> a(3), b(3);
-  one.predict(in.view(), a.data(), a.size());
-  two.predict(in.view(), b.data(), b.size());
-  EXPECT_EQ(a, b);
+// Batch-1 inference cuts images into parts of output rows between threads (also an odd number
+// of frames): the result must not depend on the thread count.
+TEST(ModelTraining, InferenceSplitsImagesAcrossThreadsExactly) {
+  for (const std::string& spec : {std::string("cnn"), kTinyLstm}) {
+    for (int samples : {1, 3}) {
+      Model one(resolve_model_spec(spec), options(2, 1));
+      Model two(resolve_model_spec(spec), options(2, 2));
+      Model three(resolve_model_spec(spec), options(2, 3));
+      const Inputs in = make_inputs(one, samples, 5);
+      std::vector<float> a(3 * samples), b(3 * samples), c(3 * samples);
+      one.predict(in.view(), a.data(), a.size());
+      two.predict(in.view(), b.data(), b.size());
+      three.predict(in.view(), c.data(), c.size());
+      EXPECT_EQ(a, b) << spec << " " << samples;
+      EXPECT_EQ(a, c) << spec << " " << samples;
+    }
+  }
 }
 
 std::string error_of(const std::function<void()>& f, ErrorCode code = ErrorCode::kInvalidArg) {

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cstring>
+#include <numeric>
 
 #include "core/base/error.hpp"
 #include "core/nn/kernels/conv2d_kernels.hpp"
@@ -9,9 +10,9 @@
 namespace e2e::nn {
 namespace {
 
-// Convolution with an optional fused ReLU. Images are split between threads (a batch smaller
-// than the thread count, batch-1 inference, by output rows instead). Each thread accumulates
-// its own weight gradient, and the partial sums are added in thread order.
+// Convolution with an optional fused ReLU. Images are split between threads (in the forward pass
+// by output rows too when they do not divide evenly). Each thread accumulates its own weight
+// gradient, and the partial sums are added in thread order.
 class ConvLayer final : public RowLayer {
  public:
   ConvLayer(std::string name, const Dims& in, const Dims& out, const ConvGeometry& g, bool relu,
@@ -45,15 +46,16 @@ class ConvLayer final : public RowLayer {
     packed_version_ = 0;
   }
 
-  // A batch smaller than the thread count is split by output rows instead of images.
+  // Images that do not divide evenly between the threads (batch-1 inference, 5 frames of one
+  // sequence) are cut into parts of output rows so that every thread gets the same share.
   void forward(const LayerData& d, const RunContext& ctx) override {
-    if (d.rows >= ctx.threads) {
+    const int oh = g_.out_h();
+    const int parts = std::min(oh, ctx.threads / std::gcd(d.rows, ctx.threads));
+    if (parts <= 1) {
       RowLayer::forward(d, ctx);
       return;
     }
     begin_forward(ctx);
-    const int oh = g_.out_h();
-    const int parts = std::min(oh, (ctx.threads + d.rows - 1) / d.rows);
     const float* bias = params_.value(b_id_);
     parallel_ranges(ctx.threads, d.rows * parts, [&](int, int begin, int end) {
       for (int item = begin; item < end; ++item) {

@@ -189,12 +189,15 @@ void Model::describe_batch(const BatchView& in) {
 }
 
 // Splits the layers into runs: a chain of row layers executed image by image on each thread, or
-// a single layer (a batch layer, or any layer when the batch is smaller than the thread count).
+// a single layer (a batch layer; or any layer when the images do not share out evenly between
+// the threads, since a layer can then split single images).
 void Model::plan_runs() {
   runs_.clear();  // capacity for every layer was reserved when the model was built
   for (std::size_t i = 0; i < layers_.size();) {
     std::size_t j = i + 1;
-    if (layers_[i]->row_layer() != nullptr && layer_data_[i].rows >= threads_)
+    const int rows = layer_data_[i].rows;
+    const bool even = rows % threads_ == 0 || rows >= 8 * threads_;
+    if (layers_[i]->row_layer() != nullptr && even)
       while (j < layers_.size() && layers_[j]->row_layer() != nullptr) ++j;
     runs_.push_back({i, j});
     i = j;
