@@ -1,10 +1,13 @@
 #pragma once
 // Every exported function runs its body through api_call(): C++ exceptions never cross the ABI,
 // each becomes a status and a thread-local message for e2e_last_error().
+#include <algorithm>
+#include <cstring>
 #include <new>
 #include <string>
 
 #include "core/base/error.hpp"
+#include "core/base/progress.hpp"
 #include "e2e/e2e_base.h"
 
 namespace e2e::capi {
@@ -45,10 +48,9 @@ template <typename Params>
 void require_params(const Params* p, const char* name) {
   require_arg(p, name);
   if (p->struct_size > sizeof(Params))
-    fail(ErrorCode::kAbiMismatch, std::string(name) + ".struct_size " +
-                                      std::to_string(p->struct_size) +
-                                      " is larger than this library's " +
-                                      std::to_string(sizeof(Params)));
+    fail(ErrorCode::kAbiMismatch,
+         std::string(name) + ".struct_size " + std::to_string(p->struct_size) +
+             " is larger than this library's " + std::to_string(sizeof(Params)));
   if (p->struct_size < sizeof(uint32_t))
     fail(ErrorCode::kInvalidArg, std::string(name) + ".struct_size is not set (use the " +
                                      "matching e2e_*_default_params)");
@@ -58,5 +60,16 @@ void require_params(const Params* p, const char* name) {
 // size including the terminating NUL; a NULL or short buffer is E2E_ERR_BUFFER_TOO_SMALL unless
 // buf is NULL (a pure query, which succeeds).
 void copy_string_out(const std::string& s, char* buf, size_t cap, size_t* needed);
+
+// Writes a result struct into the caller's, which may be an older, shorter version of it (fields
+// are only ever appended): only the caller's struct_size bytes are written.
+template <typename T>
+void write_sized(const T& value, T* out) {
+  std::memcpy(out, &value, std::min<std::size_t>(out->struct_size, sizeof(T)));
+}
+
+// The core's progress callback over a C one; NULL gives none. The C callback returns non-zero to
+// cancel, the core's returns false.
+ProgressFn progress_bridge(e2e_progress_fn fn, void* user);
 
 }  // namespace e2e::capi

@@ -18,6 +18,7 @@ using e2e::capi::api_call;
 using e2e::capi::copy_string_out;
 using e2e::capi::require_arg;
 using e2e::capi::require_params;
+using e2e::capi::write_sized;
 
 namespace {
 
@@ -97,25 +98,6 @@ e2e::data::CampaignConfig campaign_config(const e2e_collect_params_t& p) {
   return c;
 }
 
-e2e::ProgressFn progress_of(e2e_progress_fn fn, void* user) {
-  if (fn == nullptr) return {};
-  return [fn, user](const e2e::Progress& pr) {
-    e2e_progress_t c{};
-    c.struct_size = sizeof(e2e_progress_t);
-    c.stage = pr.stage.c_str();
-    c.done = pr.done;
-    c.total = pr.total;
-    c.elapsed_s = pr.elapsed_s;
-    c.message = pr.message.c_str();
-    return fn(user, &c) == 0;
-  };
-}
-
-template <typename T>
-void write_sized(const T& value, T* out) {
-  std::memcpy(out, &value, std::min<std::size_t>(out->struct_size, sizeof(T)));
-}
-
 e2e_data_read_params_t default_read_params() {
   e2e_data_read_params_t p{};
   p.struct_size = sizeof(p);
@@ -164,8 +146,8 @@ E2E_API e2e_status_t e2e_collect_run(const e2e_collect_params_t* params,
     require_params(out, "out");
     e2e_collect_params_t p = default_collect_params();
     std::memcpy(&p, params, params->struct_size);
-    const e2e::data::CampaignResult r =
-        e2e::data::run_campaign(campaign_config(p), progress_of(p.progress, p.progress_user));
+    const e2e::data::CampaignResult r = e2e::data::run_campaign(
+        campaign_config(p), e2e::capi::progress_bridge(p.progress, p.progress_user));
     e2e_collect_result_t v{};
     v.struct_size = sizeof(v);
     v.episodes = r.episodes;

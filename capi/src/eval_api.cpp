@@ -16,6 +16,7 @@ using e2e::fail;
 using e2e::capi::api_call;
 using e2e::capi::require_arg;
 using e2e::capi::require_params;
+using e2e::capi::write_sized;
 
 struct e2e_eval {
   e2e::eval::BenchmarkResult result;
@@ -82,25 +83,6 @@ e2e::eval::BenchmarkConfig benchmark_config(const e2e_eval_params_t& p) {
   return c;
 }
 
-e2e::ProgressFn progress_of(const e2e_eval_params_t& p) {
-  if (p.progress == nullptr) return {};
-  return [fn = p.progress, user = p.progress_user](const e2e::Progress& pr) {
-    e2e_progress_t c{};
-    c.struct_size = sizeof(e2e_progress_t);
-    c.stage = pr.stage.c_str();
-    c.done = pr.done;
-    c.total = pr.total;
-    c.elapsed_s = pr.elapsed_s;
-    c.message = pr.message.c_str();
-    return fn(user, &c) == 0;
-  };
-}
-
-template <typename T>
-void write_sized(const T& value, T* out) {
-  std::memcpy(out, &value, std::min<std::size_t>(out->struct_size, sizeof(T)));
-}
-
 }  // namespace
 
 extern "C" {
@@ -130,7 +112,8 @@ E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** 
       video = std::make_unique<e2e::eval::TopdownVideo>(p.video_path, v);
     }
     auto eval = std::make_unique<e2e_eval>();
-    eval->result = e2e::eval::run_route_benchmark(config, *agent, progress_of(p), video.get());
+    eval->result = e2e::eval::run_route_benchmark(
+        config, *agent, e2e::capi::progress_bridge(p.progress, p.progress_user), video.get());
     eval->video_frames = video ? video->frames() : 0;
     *out = eval.release();
   });

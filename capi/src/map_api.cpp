@@ -18,6 +18,7 @@ using e2e::fail;
 using e2e::capi::api_call;
 using e2e::capi::require_arg;
 using e2e::capi::require_params;
+using e2e::capi::write_sized;
 
 namespace {
 
@@ -45,7 +46,7 @@ void fill_location(const e2e::map::RoadNetwork& net, const e2e::map::Location& l
     v.road_index = -1;
   }
   (void)net;
-  *out = v;
+  write_sized(v, out);
 }
 
 e2e::map::Location locate(const e2e::map::RoadNetwork& net, double x, double y, double yaw) {
@@ -104,7 +105,7 @@ E2E_API e2e_status_t e2e_map_get_info(const e2e_map_t* map, e2e_map_info_t* out)
     v.min_y = st.bounds.min_y;
     v.max_x = st.bounds.max_x;
     v.max_y = st.bounds.max_y;
-    *out = v;
+    write_sized(v, out);
   });
 }
 
@@ -343,7 +344,7 @@ E2E_API e2e_status_t e2e_route_follower_update(e2e_route_follower_t* follower, d
     v.off_route = st.off_route;
     v.wrong_turn = st.wrong_turn;
     v.completed = st.completed;
-    *out = v;
+    write_sized(v, out);
   });
 }
 

@@ -18,6 +18,7 @@ using e2e::capi::api_call;
 using e2e::capi::require_arg;
 using e2e::capi::require_params;
 using e2e::capi::world_with_episode;
+using e2e::capi::write_sized;
 
 static_assert(static_cast<int>(e2e::world::EpisodeStatus::kTimeLimit) == E2E_EPISODE_TIME_LIMIT);
 static_assert(static_cast<int>(e2e::world::EpisodeStatus::kCollision) == E2E_EPISODE_COLLISION);
@@ -31,10 +32,6 @@ static_assert(static_cast<int>(e2e::world::LightState::kRed) == E2E_LIGHT_RED);
 namespace {
 
 // Writes a full struct into a caller's one of possibly smaller (older) struct_size.
-template <typename T>
-void write_sized(const T& value, T* out) {
-  std::memcpy(out, &value, std::min<std::size_t>(out->struct_size, sizeof(T)));
-}
 
 }  // namespace
 
