@@ -61,50 +61,45 @@ void conv2d_forward(const ConvGeometry& g, const T* x, const T* w_kc, const T* b
 template <typename T>
 void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw, T* db, T* dx,
                      const T* w_ck, T* scratch) {
-  const int pixels = g.pixels(), oc = g.out_c, ow = g.out_w(), oh = g.out_h();
+  const int oc = g.out_c, ow = g.out_w(), oh = g.out_h();
   const int run = g.kernel_w * g.in_c;
   const std::ptrdiff_t ks = g.patch_stride();
   const std::ptrdiff_t in_row = static_cast<std::ptrdiff_t>(g.in_w) * g.in_c;
   const std::ptrdiff_t pixel_step = static_cast<std::ptrdiff_t>(g.stride_w) * g.in_c;
-  const std::size_t count = static_cast<std::size_t>(pixels) * oc;
-  if (y != nullptr) {
-    for (std::size_t i = 0; i < count; ++i) {
-      const T v = dy[i];
-      dy[i] = y[i] > T(0) ? v : T(0);
-    }
-  }
-  for (int p = 0; p < pixels; ++p)
-    for (int o = 0; o < oc; ++o) db[o] += dy[static_cast<std::size_t>(p) * oc + o];
-
-  // dw[o][k] += sum_p dy[p][o] * patch[p][k], with dy read column-major as A; one output row
-  // and one kernel row at a time, B is the input itself: pixel rows stride_w * in_c apart
-  // (overlapping, which reading allows).
-  for (int oy = 0; oy < oh; ++oy)
+  T* dy_t = scratch;
+  int zeroed_rows = 0;
+  // One output row at a time, so its gradient stays in L1 for all the products that read it.
+  for (int oy = 0; oy < oh; ++oy) {
+    T* row = dy + static_cast<std::size_t>(oy) * ow * oc;
+    const T* y_row = y != nullptr ? y + static_cast<std::size_t>(oy) * ow * oc : nullptr;
+    // The ReLU's mask, the bias gradient and the transposed row for the input gradient.
+    for (int ox = 0; ox < ow; ++ox)
+      for (int o = 0; o < oc; ++o) {
+        const std::size_t i = static_cast<std::size_t>(ox) * oc + o;
+        const T v = y_row == nullptr || y_row[i] > T(0) ? row[i] : T(0);
+        row[i] = v;
+        db[o] += v;
+        dy_t[o * ow + ox] = v;
+      }
+    // dw[o][k] += sum_p dy[p][o] * patch[p][k], one kernel row at a time, with dy read
+    // column-major as A and B the input itself: pixel rows stride_w * in_c apart (overlapping,
+    // which reading allows).
     for (int kh = 0; kh < g.kernel_h; ++kh) {
       GemmArgs<T> wg;
       wg.m = oc, wg.n = run, wg.k = ow;
-      wg.a = dy + static_cast<std::size_t>(oy) * ow * oc, wg.lda = oc, wg.a_col_major = true;
+      wg.a = row, wg.lda = oc, wg.a_col_major = true;
       wg.b = x + (oy * g.stride_h + kh) * in_row, wg.ldb = pixel_step;
       wg.c = dw + kh * run, wg.ldc = ks;
       wg.accumulate = true;
       gemm(wg);
     }
-  if (dx == nullptr) return;
-
-  // dx += dy w, a kernel row at a time: the product's rows (one per output pixel) are added onto
-  // their overlapping places in the image in order, which is col2im without a patch buffer. A is
-  // one output row of dy, transposed (in L1) so the GEMM reads it column-major.
-  // Image rows are zeroed just before the first output row that adds to them, while they are
-  // about to be in cache anyway.
-  T* dy_t = scratch;
-  int zeroed_rows = 0;
-  for (int oy = 0; oy < oh; ++oy) {
+    if (dx == nullptr) continue;
+    // dx += dy w, one kernel row at a time: the product's rows (one per output pixel) are added
+    // onto their overlapping places in the image in order, which is col2im without a patch
+    // buffer. Image rows are zeroed just before the first output row that adds to them.
     const int last_row = oy * g.stride_h + g.kernel_h;
     std::fill(dx + zeroed_rows * in_row, dx + last_row * in_row, T(0));
     zeroed_rows = last_row;
-    const T* row = dy + static_cast<std::size_t>(oy) * ow * oc;
-    for (int ox = 0; ox < ow; ++ox)
-      for (int o = 0; o < oc; ++o) dy_t[o * ow + ox] = row[ox * oc + o];
     for (int kh = 0; kh < g.kernel_h; ++kh) {
       GemmArgs<T> xg;
       xg.m = ow, xg.n = run, xg.k = oc;
@@ -115,7 +110,7 @@ void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw
       gemm(xg);
     }
   }
-  std::fill(dx + zeroed_rows * in_row, dx + g.in_size(), T(0));  // rows no kernel reaches
+  if (dx != nullptr) std::fill(dx + zeroed_rows * in_row, dx + g.in_size(), T(0));
 }
 
 #define E2E_CONV_INSTANTIATE(T)                                                                \
