@@ -15,7 +15,7 @@ int ConvGeometry::out_c_stride() const {
 }
 
 std::size_t conv_scratch_floats(const ConvGeometry& g) {
-  return static_cast<std::size_t>(g.out_w()) * g.out_c;
+  return static_cast<std::size_t>(g.pixels()) * g.out_c;
 }
 
 std::size_t conv_backward_weights_floats(const ConvGeometry& g) {
@@ -49,8 +49,9 @@ void conv2d_forward(const ConvGeometry& g, const T* x, const T* w_kc, const T* b
     mm.m = ow, mm.n = g.out_c, mm.k = g.patch();
     mm.a = x + static_cast<std::size_t>(oy) * g.stride_h * g.in_w * g.in_c;
     mm.lda = static_cast<std::ptrdiff_t>(g.stride_w) * g.in_c;
-    mm.a_segment = g.kernel_w * g.in_c;
+    mm.segment_depth = g.kernel_w * g.in_c;
     mm.a_segment_stride = static_cast<std::ptrdiff_t>(g.in_w) * g.in_c;
+    mm.b_segment_stride = static_cast<std::ptrdiff_t>(mm.segment_depth) * g.out_c_stride();
     mm.b = w_kc, mm.ldb = g.out_c_stride();
     mm.c = y + static_cast<std::size_t>(oy) * ow * g.out_c, mm.ldc = g.out_c;
     mm.bias = bias, mm.relu = relu;
@@ -61,29 +62,30 @@ void conv2d_forward(const ConvGeometry& g, const T* x, const T* w_kc, const T* b
 template <typename T>
 void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw, T* db, T* dx,
                      const T* w_ck, T* scratch) {
-  const int oc = g.out_c, ow = g.out_w(), oh = g.out_h();
+  const int oc = g.out_c, ow = g.out_w(), oh = g.out_h(), pixels = g.pixels();
   const int run = g.kernel_w * g.in_c;
   const std::ptrdiff_t ks = g.patch_stride();
   const std::ptrdiff_t in_row = static_cast<std::ptrdiff_t>(g.in_w) * g.in_c;
   const std::ptrdiff_t pixel_step = static_cast<std::ptrdiff_t>(g.stride_w) * g.in_c;
-  T* dy_t = scratch;
-  int zeroed_rows = 0;
-  // One output row at a time, so its gradient stays in L1 for all the products that read it.
+  T* dy_t = scratch;  // dy transposed, [oc][pixels], for the input gradient
   for (int oy = 0; oy < oh; ++oy) {
     T* row = dy + static_cast<std::size_t>(oy) * ow * oc;
     const T* y_row = y != nullptr ? y + static_cast<std::size_t>(oy) * ow * oc : nullptr;
-    // The ReLU's mask, the bias gradient and the transposed row for the input gradient.
+    // The ReLU's mask and the bias gradient, and dy transposed when dx is wanted.
     for (int ox = 0; ox < ow; ++ox)
       for (int o = 0; o < oc; ++o) {
         const std::size_t i = static_cast<std::size_t>(ox) * oc + o;
         const T v = y_row == nullptr || y_row[i] > T(0) ? row[i] : T(0);
         row[i] = v;
         db[o] += v;
-        dy_t[o * ow + ox] = v;
       }
-    // dw[o][k] += sum_p dy[p][o] * patch[p][k], one kernel row at a time, with dy read
-    // column-major as A and B the input itself: pixel rows stride_w * in_c apart (overlapping,
-    // which reading allows).
+    if (dx != nullptr)
+      for (int o = 0; o < oc; ++o)
+        for (int ox = 0; ox < ow; ++ox)
+          dy_t[static_cast<std::size_t>(o) * pixels + oy * ow + ox] = row[ox * oc + o];
+    // dw[o][k] += sum_p dy[p][o] * patch[p][k], one output row and kernel row at a time, with
+    // dy read column-major as A and B the input itself: pixel rows stride_w * in_c apart
+    // (overlapping, which reading allows). The row of dy is still in L1.
     for (int kh = 0; kh < g.kernel_h; ++kh) {
       GemmArgs<T> wg;
       wg.m = oc, wg.n = run, wg.k = ow;
@@ -93,24 +95,30 @@ void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw
       wg.accumulate = true;
       gemm(wg);
     }
-    if (dx == nullptr) continue;
-    // dx += dy w, one kernel row at a time: the product's rows (one per output pixel) are added
-    // onto their overlapping places in the image in order, which is col2im without a patch
-    // buffer. Image rows are zeroed just before the first output row that adds to them.
-    const int last_row = oy * g.stride_h + g.kernel_h;
-    std::fill(dx + zeroed_rows * in_row, dx + last_row * in_row, T(0));
-    zeroed_rows = last_row;
-    for (int kh = 0; kh < g.kernel_h; ++kh) {
-      GemmArgs<T> xg;
-      xg.m = ow, xg.n = run, xg.k = oc;
-      xg.a = dy_t, xg.lda = ow, xg.a_col_major = true;
-      xg.b = w_ck + kh * run, xg.ldb = ks;
-      xg.c = dx + (oy * g.stride_h + kh) * in_row, xg.ldc = pixel_step;
-      xg.accumulate_rows_in_order = true;
-      gemm(xg);
-    }
   }
-  if (dx != nullptr) std::fill(dx + zeroed_rows * in_row, dx + g.in_size(), T(0));
+  if (dx == nullptr) return;
+  // dx += dy w one image row at a time: every (output row, kernel row) pair that lands on the
+  // row is a segment of one product (output rows oy_hi, oy_hi - 1, ... with kernel rows kh0,
+  // kh0 + stride_h, ...), and the product's rows (one per output pixel) are added onto their
+  // overlapping places in the row in order: col2im without a patch buffer.
+  for (int iy = 0; iy < g.in_h; ++iy) {
+    T* dx_row = dx + iy * in_row;
+    std::fill(dx_row, dx_row + in_row, T(0));
+    const int oy_hi = std::min(oh - 1, iy / g.stride_h);
+    const int oy_lo = std::max(0, (iy - g.kernel_h + g.stride_h) / g.stride_h);
+    if (oy_hi < oy_lo) continue;
+    const int kh0 = iy - oy_hi * g.stride_h;
+    GemmArgs<T> xg;
+    xg.m = ow, xg.n = run, xg.k = (oy_hi - oy_lo + 1) * oc;
+    xg.a = dy_t + oy_hi * ow, xg.lda = pixels, xg.a_col_major = true;
+    xg.b = w_ck + kh0 * run, xg.ldb = ks;
+    xg.segment_depth = oc;
+    xg.a_segment_stride = -ow;
+    xg.b_segment_stride = static_cast<std::ptrdiff_t>(g.stride_h) * run;
+    xg.c = dx_row, xg.ldc = pixel_step;
+    xg.accumulate_rows_in_order = true;
+    gemm(xg);
+  }
 }
 
 #define E2E_CONV_INSTANTIATE(T)                                                                \

@@ -28,7 +28,7 @@ struct ConvGeometry {
   std::size_t out_size() const { return static_cast<std::size_t>(pixels()) * out_c; }
 };
 
-// Backward scratch of one thread: one transposed row of the output gradient.
+// Backward scratch of one thread: the transposed output gradient of one image.
 std::size_t conv_scratch_floats(const ConvGeometry& g);
 // Size of w_ck: its rows plus the padding the GEMM may read past the last kernel row.
 std::size_t conv_backward_weights_floats(const ConvGeometry& g);

@@ -22,12 +22,13 @@ struct GemmArgs {
   const T* a = nullptr;
   std::ptrdiff_t lda = 0;
   bool a_col_major = false;
-  // Row-major A made of segments of a_segment contiguous values, a_segment_stride apart:
-  // A(i, p) = a[i * lda + (p / a_segment) * a_segment_stride + p % a_segment]. This reads the
-  // patches of a convolution straight from a channels-last image (one segment per kernel row),
-  // so the forward pass needs no im2col copy. 0: one segment of k.
-  int a_segment = 0;
-  std::ptrdiff_t a_segment_stride = 0;
+  // The depth may be made of segments of segment_depth values, segment s reading A and B
+  // from a + s * a_segment_stride and b + s * b_segment_stride (within a segment A and B are
+  // as above). One product then reads the patches of a convolution straight from a
+  // channels-last image (a segment per kernel row), or adds up every kernel row of a
+  // convolution that lands on one image row. 0: the depth is one piece.
+  int segment_depth = 0;
+  std::ptrdiff_t a_segment_stride = 0, b_segment_stride = 0;
   // B(p, j) = b[p * ldb + j], rows padded as above.
   const T* b = nullptr;
   std::ptrdiff_t ldb = 0;

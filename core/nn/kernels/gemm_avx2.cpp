@@ -84,13 +84,12 @@ struct Avx2 {
         _mm256_cmpgt_epi32(_mm256_set1_epi32(t.tail), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
     __m256 acc[MR * NV];
     start<NV>(acc, t, tail, All{});
-    const float* b = t.b;
     const std::ptrdiff_t lda = t.lda, ldb = t.ldb;
     const std::ptrdiff_t a_step = ColA ? lda : 1;
-    for (int s = 0; s < t.k; s += t.segment) {
-      const float* a = t.a + (s / t.segment) * t.segment_stride;
-      const int end = s + t.segment < t.k ? s + t.segment : t.k;
-      for (int p = s; p < end; ++p, a += a_step, b += ldb) {
+    for (int s = 0; s < t.segments; ++s) {
+      const float* a = t.a + s * t.a_stride;
+      const float* b = t.b + s * t.b_stride;
+      for (int p = 0; p < t.segment_depth; ++p, a += a_step, b += ldb) {
         __m256 bv[NV];
         load_b(bv, b, std::make_index_sequence<NV>{});
         step<NV, ColA>(acc, bv, a, lda, All{});

@@ -21,12 +21,12 @@ struct Tile {
   std::ptrdiff_t ldb;
   T* c;
   std::ptrdiff_t ldc;
-  const T* bias;  // non-null: start from the bias instead of zero
-  int k;
-  int segment;                    // row-major A: k is walked in segments of this many values ...
-  std::ptrdiff_t segment_stride;  // ... whose starts are this far apart
-  int tail;                       // valid lanes in the last vector, 1..kLanes
-  bool load_c;                    // start from C (accumulating, or a later depth block)
+  const T* bias;                      // non-null: start from the bias instead of zero
+  int segments;                       // the depth: this many segments ...
+  int segment_depth;                  // ... of this many values, ...
+  std::ptrdiff_t a_stride, b_stride;  // ... each starting this far on in A and B
+  int tail;                           // valid lanes in the last vector, 1..kLanes
+  bool load_c;                        // start from C (accumulating, or a later depth block)
   bool relu;
   bool add_to_c;  // finish by adding the tile to C row after row (rows of C may overlap)
 };
@@ -50,13 +50,14 @@ void run_gemm(const GemmArgs<T>& g) {
   const auto& table = g.a_col_major ? col_major : row_major;
   if (g.m <= 0 || g.n <= 0) return;
 
+  // A depth in one piece is one segment per depth block.
+  const bool segmented = g.segment_depth > 0;
+  const int depth = segmented ? g.segment_depth : 1;
   for (int j0 = 0; j0 < g.n; j0 += V * L) {
     const int width = std::min(V * L, g.n - j0);
     const int nv = (width + L - 1) / L;
-    // Segmented A: depth blocks hold whole segments.
-    const int segment = (g.a_segment > 0 && !g.a_col_major) ? g.a_segment : 0;
-    int kc = std::max(1, Kernel::kBlockFloats / (nv * L));
-    if (segment > 0) kc = std::max(1, kc / segment) * segment;
+    // Depth blocks so that a block of B stays in L1, made of whole segments.
+    const int kc = std::max(1, Kernel::kBlockFloats / (nv * L) / depth) * depth;
     Tile<T> t{};
     t.lda = g.lda;
     t.ldb = g.ldb;
@@ -65,20 +66,30 @@ void run_gemm(const GemmArgs<T>& g) {
     int p0 = 0;
     do {
       const int kb = std::min(kc, g.k - p0);
-      t.k = kb;
-      t.segment = segment > 0 ? segment : std::max(kb, 1);
-      t.segment_stride = segment > 0 ? g.a_segment_stride : 0;
-      const std::ptrdiff_t a_depth =
-          segment > 0 ? static_cast<std::ptrdiff_t>(p0 / segment) * g.a_segment_stride : p0;
+      std::ptrdiff_t a_at, b_at;
+      if (segmented) {
+        const int s0 = p0 / depth;
+        t.segments = kb / depth;
+        t.segment_depth = depth;
+        t.a_stride = g.a_segment_stride;
+        t.b_stride = g.b_segment_stride;
+        a_at = s0 * g.a_segment_stride;
+        b_at = s0 * g.b_segment_stride;
+      } else {
+        t.segments = 1;
+        t.segment_depth = kb;
+        t.a_stride = t.b_stride = 0;
+        a_at = g.a_col_major ? static_cast<std::ptrdiff_t>(p0) * g.lda : p0;
+        b_at = static_cast<std::ptrdiff_t>(p0) * g.ldb;
+      }
       t.add_to_c = g.accumulate_rows_in_order;
       t.load_c = !t.add_to_c && (g.accumulate || p0 > 0);
       t.bias = (!t.load_c && !t.add_to_c && g.bias != nullptr) ? g.bias + j0 : nullptr;
       t.relu = !t.add_to_c && g.relu && p0 + kb >= g.k;
-      t.b = g.b + static_cast<std::ptrdiff_t>(p0) * g.ldb + j0;
+      t.b = g.b + b_at + j0;
       for (int i0 = 0; i0 < g.m; i0 += R) {
         const int mr = std::min(R, g.m - i0);
-        t.a = g.a_col_major ? g.a + i0 + static_cast<std::ptrdiff_t>(p0) * g.lda
-                            : g.a + static_cast<std::ptrdiff_t>(i0) * g.lda + a_depth;
+        t.a = g.a + a_at + (g.a_col_major ? i0 : static_cast<std::ptrdiff_t>(i0) * g.lda);
         t.c = g.c + static_cast<std::ptrdiff_t>(i0) * g.ldc + j0;
         table[static_cast<std::size_t>((mr - 1) * V + nv - 1)](t);
       }

@@ -26,12 +26,14 @@ struct Portable {
         acc[i][j] = t.load_c ? (in ? t.c[i * t.ldc + j] : T(0))
                              : (t.bias != nullptr && in ? t.bias[j] : T(0));
       }
-    for (int p = 0; p < t.k; ++p) {
-      const T* b = t.b + p * t.ldb;
-      const std::ptrdiff_t depth = (p / t.segment) * t.segment_stride + p % t.segment;
-      for (int i = 0; i < MR; ++i) {
-        const T a = ColA ? t.a[i + p * t.lda] : t.a[i * t.lda + depth];
-        for (int j = 0; j < W; ++j) acc[i][j] += a * b[j];
+    for (int s = 0; s < t.segments; ++s) {
+      const T* as = t.a + s * t.a_stride;
+      for (int p = 0; p < t.segment_depth; ++p) {
+        const T* b = t.b + s * t.b_stride + p * t.ldb;
+        for (int i = 0; i < MR; ++i) {
+          const T a = ColA ? as[i + p * t.lda] : as[i * t.lda + p];
+          for (int j = 0; j < W; ++j) acc[i][j] += a * b[j];
+        }
       }
     }
     for (int i = 0; i < MR; ++i)
