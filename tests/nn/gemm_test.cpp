@@ -117,6 +117,48 @@ TEST(Gemm, AccumulatingRowsInOrderAddsOverlappingRows) {
   }
 }
 
+// A depth of segments: segment s reads A and B from its own offsets (also going backwards).
+TEST(Gemm, SegmentedDepthReadsEachSegmentAtItsOffsets) {
+  for (Isa isa : {Isa::kPortable, Isa::kAvx2, Isa::kAvx512}) {
+    if (!cpu_supports(isa)) continue;
+    IsaScope scope(isa);
+    for (bool col_major : {false, true})
+      for (std::ptrdiff_t sign : {1, -1}) {
+        const int m = 13, n = 37, depth = 9, segments = 4, ldb = round_up_to_pad(n) + 3;
+        const int lda = col_major ? m + 2 : depth + 1;
+        const std::ptrdiff_t a_stride = sign * (col_major ? depth * lda + 5 : m * lda + 5);
+        const std::ptrdiff_t b_stride = sign * (depth * ldb + 7);
+        const std::size_t a_size = static_cast<std::size_t>(std::abs(a_stride)) * segments;
+        const std::size_t b_size = static_cast<std::size_t>(std::abs(b_stride)) * segments;
+        std::mt19937 rng(static_cast<unsigned>(lda + sign));
+        std::uniform_real_distribution<float> u(-1, 1);
+        std::vector<float> a(a_size), b(b_size), c(m * n);
+        for (auto& v : a) v = u(rng);
+        for (auto& v : b) v = u(rng);
+        // Bases so that every segment's offset stays inside the buffers.
+        const float* a0 = a.data() + (sign < 0 ? a_size - std::abs(a_stride) : 0);
+        const float* b0 = b.data() + (sign < 0 ? b_size - std::abs(b_stride) : 0);
+        GemmArgs<float> g;
+        g.m = m, g.n = n, g.k = depth * segments;
+        g.a = a0, g.lda = lda, g.a_col_major = col_major;
+        g.b = b0, g.ldb = ldb, g.c = c.data(), g.ldc = n;
+        g.segment_depth = depth, g.a_segment_stride = a_stride, g.b_segment_stride = b_stride;
+        gemm(g);
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < n; ++j) {
+            double want = 0;
+            for (int s = 0; s < segments; ++s)
+              for (int q = 0; q < depth; ++q) {
+                const float* as = a0 + s * a_stride;
+                const double av = col_major ? as[i + q * lda] : as[i * lda + q];
+                want += av * double(b0[s * b_stride + q * ldb + j]);
+              }
+            ASSERT_NEAR(c[i * n + j], want, 1e-4) << isa_name(isa) << " col " << col_major;
+          }
+      }
+  }
+}
+
 TEST(Gemm, DoubleMatchesNaive) {
   std::mt19937 rng(8);
   for (const Case& cs : cases()) {
