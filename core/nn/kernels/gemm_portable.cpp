@@ -9,9 +9,11 @@
 namespace e2e::nn::gemm_detail {
 namespace {
 
+// 4 rows by 3 groups of 4 columns: 12 SSE2 accumulators, which GCC keeps in registers (wider
+// tiles spill and run several times slower).
 struct Portable {
-  static constexpr int kLanes = 8;
-  static constexpr int kMaxVectors = 2;
+  static constexpr int kLanes = 4;
+  static constexpr int kMaxVectors = 3;
   static constexpr int kRows = 4;
   static constexpr int kBlockFloats = 4096;
 
