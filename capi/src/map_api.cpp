@@ -26,8 +26,7 @@ void require_finite(double v, const char* name) {
   if (!std::isfinite(v)) fail(ErrorCode::kInvalidArg, std::string(name) + " is not finite");
 }
 
-void fill_location(const e2e::map::RoadNetwork& net, const e2e::map::Location& loc,
-                   e2e_location_t* out) {
+void fill_location(const e2e::map::Location& loc, e2e_location_t* out) {
   require_params(out, "out");
   e2e_location_t v{};
   v.struct_size = out->struct_size;
@@ -45,7 +44,6 @@ void fill_location(const e2e::map::RoadNetwork& net, const e2e::map::Location& l
     v.lane_index = -1;
     v.road_index = -1;
   }
-  (void)net;
   write_sized(v, out);
 }
 
@@ -113,7 +111,7 @@ E2E_API e2e_status_t e2e_map_locate(const e2e_map_t* map, double x, double y, do
                                     e2e_location_t* out) {
   return api_call("e2e_map_locate", [&] {
     require_arg(map, "map");
-    fill_location(map->network, locate(map->network, x, y, yaw), out);
+    fill_location(locate(map->network, x, y, yaw), out);
   });
 }
 
@@ -128,7 +126,7 @@ E2E_API e2e_status_t e2e_map_locate_many(const e2e_map_t* map, const double* xyy
       const double* p = xyyaw + 3 * i;
       if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
         fail(ErrorCode::kInvalidArg, "point " + std::to_string(i) + " is not finite");
-      fill_location(map->network, locate(map->network, p[0], p[1], p[2]), out + i);
+      fill_location(locate(map->network, p[0], p[1], p[2]), out + i);
     }
   });
 }
