@@ -26,6 +26,7 @@ e2e_test_layer(render e2e_render)
 e2e_test_layer(agents e2e_agents)
 e2e_test_layer(dataset e2e_data)
 e2e_test_layer(eval e2e_eval)
+e2e_test_layer(train e2e_train)
 e2e_test_layer(capi e2edrive)
 
 # The public header must compile as strict C99 and link against the library alone.

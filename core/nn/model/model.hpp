@@ -71,6 +71,9 @@ class Model {
   Adam& optimizer() noexcept { return adam_; }
   const Adam& optimizer() const noexcept { return adam_; }
   double last_gradient_norm() const noexcept { return last_gradient_norm_; }
+  // The predictions of the last predict/train_step/evaluate_loss: samples x outputs floats, valid
+  // until the next call (a trainer reads per-output losses from them without a second pass).
+  const float* last_outputs() const noexcept { return outputs_.empty() ? nullptr : output(); }
   const std::vector<std::unique_ptr<Layer>>& layers() const noexcept { return layers_; }
   // Bytes held for activations, gradients and scratch (grows with the largest batch seen).
   std::size_t arena_bytes() const noexcept { return arena_.capacity(); }
