@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/agents/model_inputs.hpp"
 #include "core/base/error.hpp"
 #include "core/data/augmentation.hpp"
 #include "core/data/recording_layout.hpp"
@@ -117,9 +118,8 @@ void BatchReader::fill(Batch& batch, const std::vector<const IndexItem*>& items)
         ep.dir + "/" +
         image_file(row.frame, ep.meta.cameras[static_cast<std::size_t>(it.camera)].name);
     float* m = batch.measurements.data() + k * kMeasurementsPerStep;
-    m[0] = static_cast<float>(row.speed_kmh / 100.0);
-    m[1] = static_cast<float>(row.speed_limit_kmh / 100.0);
-    m[2] = row.traffic_light == 3 ? 1.0f : 0.0f;
+    agents::model_measurements(row.speed_kmh, row.speed_limit_kmh,
+                               row.traffic_light == agents::kRecordedRedLight, m);
     batch.hlc[k] = row.hlc;
     try {
       cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);

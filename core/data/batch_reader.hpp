@@ -17,11 +17,12 @@
 #include <thread>
 #include <vector>
 
+#include "core/agents/model_inputs.hpp"
 #include "core/data/training_set.hpp"
 
 namespace e2e::data {
 
-inline constexpr int kMeasurementsPerStep = 3;
+inline constexpr int kMeasurementsPerStep = agents::kModelMeasurements;
 inline constexpr int kTargets = 3;
 
 struct BatchReaderOptions {
