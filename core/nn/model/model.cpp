@@ -172,14 +172,21 @@ RunContext Model::context(const BatchView& in, bool training) const {
 // Fills layer_data_ for a batch: each layer's input (the camera bytes for the first), output and
 // gradients, and its input row count.
 void Model::describe_batch(const BatchView& in) {
-  int rows = in.samples * spec_.sequence;
-  for (std::size_t i = 0; i < layers_.size(); ++i) {
+  describe_layers(0, layers_.size(), in.samples * spec_.sequence, in.images, nullptr);
+}
+
+// The same for layers [first, last) alone, the first reading x_bytes (camera bytes) or x.
+void Model::describe_layers(std::size_t first, std::size_t last, int rows,
+                            const std::uint8_t* x_bytes, const float* x) {
+  for (std::size_t i = first; i < last; ++i) {
     LayerData& d = layer_data_[i];
     d = LayerData{};
-    if (i == 0)
-      d.x_bytes = in.images;
-    else
+    if (i == first) {
+      d.x_bytes = x_bytes;
+      d.x = x;
+    } else {
       d.x = outputs_[i - 1];
+    }
     d.y = outputs_[i];
     d.dy = grads_[i];
     d.dx = needs_input_grad_[i] ? grads_[i - 1] : nullptr;
@@ -188,26 +195,30 @@ void Model::describe_batch(const BatchView& in) {
   }
 }
 
-// Splits the layers into runs: a chain of row layers executed image by image on each thread, or
-// a single layer (a batch layer; or any layer when the images do not share out evenly between
-// the threads, since a layer can then split single images).
-void Model::plan_runs() {
+// Splits layers [first, last) into runs: a chain of row layers executed image by image on each
+// thread, or a single layer (a batch layer; or any layer when the images do not share out evenly
+// between the threads, since a layer can then split single images).
+void Model::plan_runs(std::size_t first, std::size_t last) {
   runs_.clear();  // capacity for every layer was reserved when the model was built
-  for (std::size_t i = 0; i < layers_.size();) {
+  for (std::size_t i = first; i < last;) {
     std::size_t j = i + 1;
     const int rows = layer_data_[i].rows;
     const bool even = rows % threads_ == 0 || rows >= 8 * threads_;
     if (layers_[i]->row_layer() != nullptr && even)
-      while (j < layers_.size() && layers_[j]->row_layer() != nullptr) ++j;
+      while (j < last && layers_[j]->row_layer() != nullptr) ++j;
     runs_.push_back({i, j});
     i = j;
   }
 }
 
 void Model::forward(const BatchView& in, bool training) {
-  const RunContext ctx = context(in, training);
   describe_batch(in);
-  plan_runs();
+  plan_runs(0, layers_.size());
+  run_forward(context(in, training));
+}
+
+// The runs planned last, front to back.
+void Model::run_forward(const RunContext& ctx) {
   for (const auto& [i, j] : runs_) {
     if (j == i + 1) {
       layers_[i]->forward(layer_data_[i], ctx);
@@ -260,6 +271,67 @@ void Model::predict(const BatchView& in, float* out, std::size_t out_count) {
   ensure_capacity(in.samples);
   forward(in, false);
   std::memcpy(out, output(), sizeof(float) * need);
+}
+
+std::size_t Model::step_feature_size() const {
+  return layers_[head_ - 1]->out_dims().size();  // head_ >= 1: the first layer reads the camera
+}
+
+void Model::step_features(const std::uint8_t* image, std::size_t image_bytes, const float* features,
+                          std::size_t feature_count, float* out, std::size_t out_count) {
+  const std::size_t per_step = static_cast<std::size_t>(spec_.features_per_step());
+  const std::size_t image_need = image_bytes_per_sample() / spec_.sequence;
+  if (image == nullptr) fail(ErrorCode::kInvalidArg, "step image is NULL");
+  if (image_bytes != image_need)
+    fail(ErrorCode::kInvalidArg, "step image has " + std::to_string(image_bytes) +
+                                     " bytes; one step of this model is " +
+                                     std::to_string(image_need));
+  if (feature_count != per_step || (per_step > 0 && features == nullptr))
+    fail(ErrorCode::kInvalidArg, "step features: " + std::to_string(feature_count) +
+                                     " floats given, one step of this model takes " +
+                                     std::to_string(per_step));
+  for (std::size_t i = 0; i < feature_count; ++i)
+    if (!std::isfinite(features[i]))
+      fail(ErrorCode::kInvalidArg,
+           "step features[" + std::to_string(i) + "] is " + non_finite_name(features[i]));
+  if (out == nullptr || out_count < step_feature_size())
+    fail(ErrorCode::kBufferTooSmall, "step feature buffer holds " + std::to_string(out_count) +
+                                         " floats, a step gives " +
+                                         std::to_string(step_feature_size()));
+  ensure_capacity(1);
+  RunContext ctx = context(BatchView{}, false);
+  ctx.features = features;
+  describe_layers(0, head_, 1, image, nullptr);
+  plan_runs(0, head_);
+  run_forward(ctx);
+  std::memcpy(out, outputs_[head_ - 1], sizeof(float) * step_feature_size());
+}
+
+void Model::predict_from_step_features(const float* steps, std::size_t step_count, float* out,
+                                       std::size_t out_count) {
+  const std::size_t need = static_cast<std::size_t>(spec_.sequence) * step_feature_size();
+  if (steps == nullptr || step_count != need)
+    fail(ErrorCode::kInvalidArg,
+         "step features: " + std::to_string(step_count) + " floats given; this model takes " +
+             std::to_string(spec_.sequence) + " steps x " + std::to_string(step_feature_size()) +
+             " = " + std::to_string(need));
+  const std::size_t outs = static_cast<std::size_t>(outputs());
+  if (out == nullptr || out_count < outs)
+    fail(ErrorCode::kBufferTooSmall, "output buffer holds " + std::to_string(out_count) +
+                                         " floats, the model has " + std::to_string(outs) +
+                                         " outputs");
+  if (head_ == layers_.size()) {  // no sequence layer: a step's features are the prediction
+    std::memcpy(out, steps, sizeof(float) * outs);
+    return;
+  }
+  ensure_capacity(1);
+  // Into the per-step layers' own output buffer, which has the GEMM's slack after it.
+  float* x = outputs_[head_ - 1];
+  std::memcpy(x, steps, sizeof(float) * need);
+  describe_layers(head_, layers_.size(), spec_.sequence, nullptr, x);
+  plan_runs(head_, layers_.size());
+  run_forward(context(BatchView{}, false));
+  std::memcpy(out, output(), sizeof(float) * outs);
 }
 
 double Model::compute_gradients(const BatchView& in, const float* targets,

@@ -60,6 +60,20 @@ class Model {
 
   // out gets samples x outputs floats; out_count is its capacity.
   void predict(const BatchView& in, float* out, std::size_t out_count);
+
+  // A driver's split of predict() for one sample, so that each camera frame costs one pass of the
+  // per-step layers however many sequences it appears in. The per-step layers are those before
+  // the lstm (all of them without one); the head is the lstm and what follows (nothing without
+  // one). step_features() runs the per-step layers on one step (image_h x image_w x image_c
+  // bytes and features_per_step() floats) into step_feature_size() floats;
+  // predict_from_step_features() runs the head on `sequence` such vectors, oldest first, into
+  // outputs() floats. Together they give what predict() gives for that sample; once warm neither
+  // allocates. Error(kInvalidArg) for wrong sizes or null buffers.
+  std::size_t step_feature_size() const;
+  void step_features(const std::uint8_t* image, std::size_t image_bytes, const float* features,
+                     std::size_t feature_count, float* out, std::size_t out_count);
+  void predict_from_step_features(const float* steps, std::size_t step_count, float* out,
+                                  std::size_t out_count);
   // Forward, MSE, backward, clipping and one Adam step; returns the loss before the step.
   double train_step(const BatchView& in, const float* targets, std::size_t target_count);
   // Forward, MSE and backward only: parameters().grads() then hold d loss / d weights.
@@ -85,9 +99,12 @@ class Model {
   void ensure_capacity(int samples);
   RunContext context(const BatchView& in, bool training) const;
   void describe_batch(const BatchView& in);
-  void plan_runs();
+  void describe_layers(std::size_t first, std::size_t last, int rows, const std::uint8_t* x_bytes,
+                       const float* x);
+  void plan_runs(std::size_t first, std::size_t last);
   bool runs_backward(std::size_t i) const;
   void forward(const BatchView& in, bool training);
+  void run_forward(const RunContext& ctx);
   void backward(const BatchView& in);
   const float* output() const { return outputs_.back(); }
 
@@ -96,6 +113,7 @@ class Model {
   int threads_ = 1;
   std::vector<std::unique_ptr<Layer>> layers_;
   std::vector<bool> needs_input_grad_;
+  std::size_t head_ = 0;  // the first layer that consumes a sequence (the lstm), or layers_.size()
   ParameterSet params_;
   Adam adam_;
   std::vector<float> loss_weights_;

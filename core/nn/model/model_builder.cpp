@@ -98,6 +98,12 @@ void Model::build_layers() {
     d = layer->out_dims();
     layers_.push_back(std::move(layer));
   }
+  head_ = layers_.size();
+  for (std::size_t i = 0; i < layers_.size(); ++i)
+    if (layers_[i]->output_rows(spec_.sequence) != spec_.sequence) {
+      head_ = i;
+      break;
+    }
   const LayerSpec& last = spec_.layers.back();
   if (spec_.sequence > 1 && lstms == 0)
     spec_error(last, "sequence " + std::to_string(spec_.sequence) +
