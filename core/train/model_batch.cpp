@@ -1,0 +1,51 @@
+#include "core/train/model_batch.hpp"
+
+#include "core/agents/model_inputs.hpp"
+#include "core/base/error.hpp"
+
+namespace e2e::train {
+
+void check_model_fits(const nn::Model& model, const data::BatchReader& reader,
+                      const std::string& what) {
+  const nn::ModelSpec& s = model.spec();
+  const std::string name = "model '" + s.name + "'";
+  require(s.image_h == reader.height() && s.image_w == reader.width() && s.image_c == 3,
+          name + " takes images of " + std::to_string(s.image_h) + "x" + std::to_string(s.image_w) +
+              "x" + std::to_string(s.image_c) + ", the images of " + what + " are " +
+              std::to_string(reader.height()) + "x" + std::to_string(reader.width()) + "x3");
+  require(s.features_per_step() == agents::kModelFeatures,
+          name + " takes " + std::to_string(s.features_per_step()) +
+              " vector inputs per step; training feeds " + std::to_string(agents::kModelFeatures) +
+              " (measurements 3: speed, speed limit, red light; hlc 4: a one-hot)");
+  require(model.outputs() == data::kTargets,
+          name + " has " + std::to_string(model.outputs()) + " outputs; the targets are " +
+              std::to_string(data::kTargets) + " (steer, throttle, brake)");
+  require(s.sequence == reader.steps(),
+          name + " takes sequences of " + std::to_string(s.sequence) + " steps, the sequences of " +
+              what + " have " + std::to_string(reader.steps()) +
+              " (prepare the set with --sequence-length " + std::to_string(s.sequence) + ")");
+}
+
+std::vector<std::string> output_names(const nn::Model& model) {
+  std::vector<std::string> names = model.spec().outputs;
+  for (int i = static_cast<int>(names.size()); i < model.outputs(); ++i)
+    names.push_back("output" + std::to_string(i));
+  return names;
+}
+
+nn::BatchView model_batch(const data::Batch& batch, int steps, std::vector<float>& features) {
+  const std::size_t n = static_cast<std::size_t>(batch.count) * static_cast<std::size_t>(steps);
+  features.resize(n * agents::kModelFeatures);
+  for (std::size_t k = 0; k < n; ++k)
+    agents::model_features(batch.measurements.data() + k * data::kMeasurementsPerStep, batch.hlc[k],
+                           features.data() + k * agents::kModelFeatures);
+  nn::BatchView v;
+  v.samples = batch.count;
+  v.images = batch.images.data();
+  v.image_bytes = batch.images.size();
+  v.features = features.data();
+  v.feature_count = features.size();
+  return v;
+}
+
+}  // namespace e2e::train

@@ -1,0 +1,93 @@
+#include "core/train/run_state.hpp"
+
+#include "core/base/error.hpp"
+#include "core/data/json_text.hpp"
+
+namespace e2e::train {
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+// A value for a message: long texts (a model spec) are cut to their first line.
+std::string shown(const std::string& v) {
+  const std::size_t eol = v.find('\n');
+  std::string out = "'";
+  out.append(v, 0, eol == std::string::npos ? v.size() : eol);
+  out += eol == std::string::npos ? "'" : " ...'";
+  return out;
+}
+
+}  // namespace
+
+std::string encode_run_state(const RunState& s) {
+  data::JsonObject identity;
+  for (const auto& [k, v] : s.identity) identity.add(k, v);
+  std::string outputs = "[";
+  for (std::size_t i = 0; i < s.outputs.size(); ++i) {
+    if (i) outputs += ',';
+    outputs += data::json_quote(s.outputs[i]);
+  }
+  outputs += "]";
+  data::JsonObject o;
+  o.add("format", kFormatVersion)
+      .add_raw("identity", identity.str())
+      .add("model_name", s.model_name)
+      .add_raw("outputs", outputs)
+      .add("epochs", s.epochs)
+      .add("epochs_done", s.epochs_done)
+      .add("best_epoch", s.best_epoch)
+      .add("best_val_loss", s.best_val_loss)
+      .add("finished", s.finished)
+      .add("stopped_early", s.stopped_early)
+      .add("train_items", s.train_items)
+      .add("val_items", s.val_items)
+      .add("threads", s.threads);
+  return o.str() + "\n";
+}
+
+RunState parse_run_state(std::string_view text, const std::string& source) {
+  const data::JsonValue j = data::parse_json(text, source);
+  if (j.kind != data::JsonValue::Kind::kObject)
+    fail(ErrorCode::kFormat, source + ": not a train.json (not a JSON object)");
+  const std::int64_t format = j.at("format", source).as_int(source);
+  if (format != kFormatVersion)
+    fail(ErrorCode::kFormat, source + ": train.json format " + std::to_string(format) +
+                                 " is not supported (this build reads " +
+                                 std::to_string(kFormatVersion) + ")");
+  RunState s;
+  for (const auto& [k, v] : j.at("identity", source).members) s.identity[k] = v.as_string(source);
+  s.model_name = j.at("model_name", source).as_string(source);
+  for (const data::JsonValue& v : j.at("outputs", source).items)
+    s.outputs.push_back(v.as_string(source));
+  s.epochs = static_cast<int>(j.at("epochs", source).as_int(source));
+  s.epochs_done = static_cast<int>(j.at("epochs_done", source).as_int(source));
+  s.best_epoch = static_cast<int>(j.at("best_epoch", source).as_int(source));
+  const data::JsonValue& best = j.at("best_val_loss", source);
+  s.best_val_loss = best.kind == data::JsonValue::Kind::kNull ? 0.0 : best.as_double(source);
+  s.finished = j.at("finished", source).boolean;
+  s.stopped_early = j.at("stopped_early", source).boolean;
+  s.train_items = j.at("train_items", source).as_int(source);
+  s.val_items = j.at("val_items", source).as_int(source);
+  s.threads = static_cast<int>(j.at("threads", source).as_int(source));
+  if (s.epochs_done < 0 || s.best_epoch < 0 || s.best_epoch > s.epochs_done ||
+      (s.epochs_done > 0 && s.best_epoch == 0))
+    fail(ErrorCode::kFormat, source + ": inconsistent epochs_done " +
+                                 std::to_string(s.epochs_done) + " / best_epoch " +
+                                 std::to_string(s.best_epoch));
+  return s;
+}
+
+std::string identity_difference(const std::map<std::string, std::string>& run,
+                                const std::map<std::string, std::string>& call) {
+  for (const auto& [k, v] : call) {
+    const auto it = run.find(k);
+    if (it == run.end()) return k + ": the run does not record it, this call has " + shown(v);
+    if (it->second != v)
+      return k + ": the run has " + shown(it->second) + ", this call " + shown(v);
+  }
+  for (const auto& [k, v] : run)
+    if (call.find(k) == call.end()) return k + ": the run has " + shown(v) + ", this call none";
+  return {};
+}
+
+}  // namespace e2e::train

@@ -1,0 +1,79 @@
+#include "core/train/history_csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/base/error.hpp"
+#include "core/train/run_state.hpp"
+
+namespace e2e::train {
+namespace {
+
+const std::vector<std::string> kOutputs = {"steer", "throttle", "brake"};
+
+TEST(HistoryCsv, RowsReadBackToTheSameText) {
+  EpochRow r;
+  r.epoch = 1;
+  r.train_loss = 0.1 + 0.2;  // not a short decimal
+  r.train_per_output = {1.0 / 3, 2e-9, 0.5};
+  r.val_loss = 0.0123456789012345;
+  r.val_per_output = {0.25, 1e-3, 7.0};
+  r.seconds = 12.3456;
+  r.best = true;
+  EpochRow r2 = r;
+  r2.epoch = 2;
+  r2.best = false;
+  const std::string text = history_csv(kOutputs, {r, r2});
+  const std::vector<EpochRow> back = parse_history(text, "h.csv", kOutputs);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].train_loss, r.train_loss);
+  EXPECT_EQ(back[0].val_per_output, r.val_per_output);
+  EXPECT_TRUE(back[0].best);
+  EXPECT_FALSE(back[1].best);
+  EXPECT_EQ(history_csv(kOutputs, back), text);
+}
+
+TEST(HistoryCsv, MalformedFilesAreErrorsNamingTheLine) {
+  try {
+    parse_history("epoch,loss\n", "h.csv", kOutputs);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kFormat);
+    EXPECT_NE(std::string(e.what()).find("h.csv:1: the header"), std::string::npos);
+  }
+  try {
+    parse_history(history_header(kOutputs) + "\n1,2,3\n", "h.csv", kOutputs);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("h.csv:2: 3 fields, expected 11"), std::string::npos);
+  }
+}
+
+TEST(RunState, RoundTripsAndNamesTheFirstDifference) {
+  RunState s;
+  s.identity = {{"batch", "32"}, {"model", "model cnn\nimage 180x300x3\n"}};
+  s.model_name = "cnn";
+  s.outputs = kOutputs;
+  s.epochs = 10;
+  s.epochs_done = 4;
+  s.best_epoch = 3;
+  s.best_val_loss = 0.0123;
+  s.train_items = 100;
+  s.val_items = 40;
+  s.threads = 2;
+  const RunState back = parse_run_state(encode_run_state(s), "train.json");
+  EXPECT_EQ(back.identity, s.identity);
+  EXPECT_EQ(back.outputs, s.outputs);
+  EXPECT_EQ(back.epochs_done, 4);
+  EXPECT_EQ(back.best_val_loss, 0.0123);
+  auto call = s.identity;
+  EXPECT_EQ(identity_difference(s.identity, call), "");
+  call["batch"] = "16";
+  EXPECT_EQ(identity_difference(s.identity, call), "batch: the run has '32', this call '16'");
+  call = s.identity;
+  call["model"] = "model cnn_lstm\n";
+  EXPECT_EQ(identity_difference(s.identity, call),
+            "model: the run has 'model cnn ...', this call 'model cnn_lstm ...'");
+}
+
+}  // namespace
+}  // namespace e2e::train

@@ -1,0 +1,303 @@
+#include "core/train/trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "core/base/atomic_file.hpp"
+#include "core/base/error.hpp"
+#include "core/data/json_text.hpp"
+#include "core/train/test_loss.hpp"
+#include "tests/nn/tiny_models.hpp"
+#include "tests/train/train_fixture.hpp"
+
+namespace e2e::train {
+namespace {
+
+namespace fs = std::filesystem;
+using data::testing::fresh_dir;
+using testing::bytes_of;
+using testing::kSetCnn;
+using testing::kSetLstm;
+using testing::tiny_set;
+
+TrainConfig tiny_config(const std::string& out, const std::string& model = kSetCnn) {
+  TrainConfig c;
+  c.set_dir = tiny_set();
+  c.model = model;
+  c.out_dir = out;
+  c.epochs = 3;
+  c.batch_size = 16;
+  c.seed = 7;
+  c.threads = 2;
+  c.reader_threads = 2;
+  return c;
+}
+
+// history.csv without its seconds column (the one thing that differs between runs).
+std::string history_without_seconds(const std::string& run) {
+  std::istringstream in(bytes_of(run + "/history.csv"));
+  std::string line, out;
+  while (std::getline(in, line)) {
+    const std::size_t last = line.rfind(',');
+    const std::size_t before = line.rfind(',', last - 1);
+    out += line.substr(0, before) + line.substr(last) + "\n";
+  }
+  return out;
+}
+
+int history_rows(const std::string& run) {
+  std::istringstream in(bytes_of(run + "/history.csv"));
+  std::string line;
+  int n = -1;  // the header
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
+data::JsonValue train_json(const std::string& run) {
+  return data::parse_json(bytes_of(run + "/train.json"), run);
+}
+
+void expect_same_runs(const std::string& a, const std::string& b, int epochs) {
+  // EXPECT_TRUE on ==: a failure should not print two checkpoints.
+  EXPECT_TRUE(bytes_of(a + "/best.e2e") == bytes_of(b + "/best.e2e"));
+  EXPECT_TRUE(bytes_of(a + "/last.e2e") == bytes_of(b + "/last.e2e"));
+  for (int e = 1; e <= epochs; ++e) {
+    const std::string name = "/epochs/epoch_00" + std::to_string(e) + ".e2e";
+    EXPECT_TRUE(bytes_of(a + name) == bytes_of(b + name)) << name;
+  }
+  EXPECT_EQ(history_without_seconds(a), history_without_seconds(b));
+}
+
+TEST(Trainer, WritesTheRunFolder) {
+  const std::string run = fresh_dir("run");
+  std::vector<Progress> reports;
+  const TrainResult r = train_model(tiny_config(run), [&](const Progress& p) {
+    reports.push_back(p);
+    return true;
+  });
+  EXPECT_EQ(r.epochs_completed, 3);
+  EXPECT_EQ(r.epochs_run, 3);
+  EXPECT_TRUE(r.finished);
+  EXPECT_FALSE(r.resumed);
+  EXPECT_FALSE(r.stopped_early);
+  EXPECT_GT(r.train_items, 16);
+  EXPECT_GT(r.val_items, 0);
+  EXPECT_GE(r.best_epoch, 1);
+  EXPECT_LE(r.best_epoch, 3);
+  EXPECT_GT(r.items_per_s, 0);
+  for (const char* f : {"train.json", "history.csv", "best.e2e", "last.e2e", "epochs/epoch_001.e2e",
+                        "epochs/epoch_002.e2e", "epochs/epoch_003.e2e"})
+    EXPECT_TRUE(fs::exists(run + "/" + f)) << f;
+  EXPECT_TRUE(bytes_of(run + "/last.e2e") == bytes_of(run + "/epochs/epoch_003.e2e"));
+  EXPECT_TRUE(bytes_of(run + "/best.e2e") ==
+              bytes_of(run + "/epochs/epoch_00" + std::to_string(r.best_epoch) + ".e2e"));
+  const std::string history = bytes_of(run + "/history.csv");
+  EXPECT_EQ(history.substr(0, history.find('\n')),
+            "epoch,train_loss,train_steer,train_throttle,train_brake,val_loss,val_steer,"
+            "val_throttle,val_brake,seconds,best");
+  EXPECT_EQ(history_rows(run), 3);
+  const data::JsonValue j = train_json(run);
+  EXPECT_EQ(j.at("epochs_done", run).as_int(run), 3);
+  EXPECT_EQ(j.at("best_epoch", run).as_int(run), r.best_epoch);
+  EXPECT_TRUE(j.at("finished", run).boolean);
+  EXPECT_EQ(j.at("train_items", run).as_int(run), r.train_items);
+  EXPECT_EQ(j.at("identity", run).at("batch", run).as_string(run), "16");
+
+  // Batches reported in order over the whole run, then one report per committed epoch.
+  const std::uint64_t per_epoch = static_cast<std::uint64_t>((r.train_items + 15) / 16);
+  std::uint64_t last_done = 0;
+  int epoch_reports = 0;
+  for (const Progress& p : reports) {
+    if (p.stage == "train_epoch") {
+      ++epoch_reports;
+      EXPECT_EQ(p.done, static_cast<std::uint64_t>(epoch_reports));
+      EXPECT_EQ(p.total, 3u);
+      EXPECT_NE(p.message.find("val_loss"), std::string::npos);
+      continue;
+    }
+    ASSERT_EQ(p.stage, "train");
+    EXPECT_EQ(p.total, 3 * per_epoch);
+    EXPECT_GE(p.done, last_done);
+    last_done = p.done;
+  }
+  EXPECT_EQ(epoch_reports, 3);
+  EXPECT_EQ(last_done, 3 * per_epoch);
+
+  // The validation loss of the best epoch is the test loss of best.e2e on the val split.
+  TestLossOptions o;
+  o.split = "val";
+  o.threads = 2;
+  const TestLossResult val = test_loss(run + "/best.e2e", tiny_set(), o);
+  EXPECT_EQ(val.items, r.val_items);
+  EXPECT_NEAR(val.loss, r.best_val_loss, 1e-6 * r.best_val_loss);
+}
+
+TEST(Trainer, ResumeAfterCancelGivesTheBytesOfAnUninterruptedRun) {
+  const std::string whole = fresh_dir("whole"), cut = fresh_dir("cut");
+  const TrainResult w = train_model(tiny_config(whole));
+  ASSERT_EQ(w.epochs_completed, 3);
+  const std::uint64_t per_epoch = static_cast<std::uint64_t>((w.train_items + 15) / 16);
+  // Cancelled in the middle of epoch 2.
+  try {
+    train_model(tiny_config(cut), [&](const Progress& p) {
+      return !(p.stage == "train" && p.done == per_epoch + 2);
+    });
+    FAIL() << "not cancelled";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kBadState);
+    EXPECT_STREQ(e.what(), "cancelled");
+  }
+  EXPECT_EQ(train_json(cut).at("epochs_done", cut).as_int(cut), 1);
+  // What a kill between the next epoch's writes and its commit would leave: they are dropped.
+  write_file_atomic(cut + "/epochs/epoch_002.e2e", "half an epoch");
+  write_file_atomic(cut + "/last.e2e", "not committed");
+  write_file_atomic(cut + "/history.csv",
+                    bytes_of(cut + "/history.csv") + "2,9,9,9,9,9,9,9,9,1,1\n");
+
+  TrainConfig c = tiny_config(cut);
+  c.resume = true;
+  c.threads = 2;
+  c.reader_threads = 1;  // the decoders do not change the result
+  const TrainResult r = train_model(c);
+  EXPECT_TRUE(r.resumed);
+  EXPECT_EQ(r.epochs_run, 2);
+  EXPECT_EQ(r.epochs_completed, 3);
+  EXPECT_EQ(r.best_epoch, w.best_epoch);
+  EXPECT_EQ(r.best_val_loss, w.best_val_loss);
+  expect_same_runs(whole, cut, 3);
+
+  // Resuming the finished run does nothing and says so.
+  const TrainResult again = train_model(c);
+  EXPECT_TRUE(again.finished);
+  EXPECT_EQ(again.epochs_run, 0);
+  expect_same_runs(whole, cut, 3);
+}
+
+TEST(Trainer, ResumeAfterAnEpochCommitAndExtendingTheEpochs) {
+  const std::string whole = fresh_dir("whole"), cut = fresh_dir("cut");
+  train_model(tiny_config(whole, kSetLstm));
+  TrainConfig c = tiny_config(cut, kSetLstm);
+  c.epochs = 2;  // a shorter run, then extended to 3
+  const TrainResult first = train_model(c);
+  EXPECT_TRUE(first.finished);
+  c.epochs = 3;
+  c.resume = true;
+  const TrainResult r = train_model(c);
+  EXPECT_EQ(r.epochs_run, 1);
+  EXPECT_TRUE(r.finished);
+  expect_same_runs(whole, cut, 3);
+}
+
+TEST(Trainer, TrainsSequenceModelsOnSequences) {
+  const std::string run = fresh_dir("run");
+  TrainConfig c = tiny_config(run, kSetLstm);
+  c.epochs = 1;
+  c.max_batches = 2;
+  const TrainResult r = train_model(c);
+  const auto set = data::load_training_set(tiny_set());
+  std::int64_t train_sequences = 0;
+  for (const auto& it : set->sequences) train_sequences += it.train ? 1 : 0;
+  EXPECT_EQ(r.train_items, train_sequences);
+  EXPECT_EQ(history_rows(run), 1);
+}
+
+TEST(Trainer, EarlyStoppingStopsAfterPatienceEpochsWithoutImprovement) {
+  const std::string run = fresh_dir("run");
+  TrainConfig c = tiny_config(run);
+  c.epochs = 8;
+  c.patience = 1;
+  c.learning_rate = 0.05;  // noisy, so some epoch is likely not to improve
+  c.max_batches = 3;
+  const TrainResult r = train_model(c);
+  EXPECT_TRUE(r.finished);
+  if (r.stopped_early) {
+    EXPECT_EQ(r.epochs_completed - r.best_epoch, 1);
+    EXPECT_LT(r.epochs_completed, 8);
+  } else {
+    EXPECT_EQ(r.epochs_completed, 8);
+    EXPECT_EQ(r.best_epoch, 8);  // patience 1: every epoch improved
+  }
+  EXPECT_EQ(history_rows(run), r.epochs_completed);
+  EXPECT_EQ(train_json(run).at("stopped_early", run).boolean, r.stopped_early);
+}
+
+void expect_error(const TrainConfig& c, ErrorCode code, const std::string& part) {
+  try {
+    train_model(c);
+    ADD_FAILURE() << "no error; expected one with '" << part << "'";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), code) << e.what();
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+TEST(Trainer, RefusesToOverwriteOrToResumeWithOtherSettings) {
+  const std::string run = fresh_dir("run");
+  TrainConfig c = tiny_config(run);
+  c.epochs = 1;
+  c.max_batches = 1;
+  train_model(c);
+  expect_error(c, ErrorCode::kInvalidArg, "already holds a training run; resume it (--resume)");
+  c.resume = true;
+  TrainConfig other = c;
+  other.batch_size = 8;
+  expect_error(other, ErrorCode::kInvalidArg, "batch: the run has '16', this call '8'");
+  other = c;
+  other.seed = 8;
+  expect_error(other, ErrorCode::kInvalidArg, "seed: the run has '7', this call '8'");
+  other = c;
+  other.model = kSetLstm;
+  expect_error(other, ErrorCode::kInvalidArg, "model: the run has 'model set_cnn ...'");
+  other = c;
+  other.learning_rate = 1e-4;
+  expect_error(other, ErrorCode::kInvalidArg, "learning_rate:");
+}
+
+TEST(Trainer, ModelsThatDoNotFitTheSetAreNamed) {
+  expect_error(tiny_config(fresh_dir("run"), nn::testing::kTinyCnn), ErrorCode::kInvalidArg,
+               "takes images of 12x16x3, the images of");
+  std::string three = kSetLstm;
+  three.replace(three.find("sequence 5"), 10, "sequence 3");
+  expect_error(tiny_config(fresh_dir("run"), three), ErrorCode::kInvalidArg,
+               "takes sequences of 3 steps, the sequences of");
+  std::string no_hlc = kSetCnn;
+  no_hlc.replace(no_hlc.find("input hlc 4\n"), 12, "");
+  no_hlc.replace(no_hlc.find("concat measurements hlc"), 23, "concat measurements");
+  expect_error(tiny_config(fresh_dir("run"), no_hlc), ErrorCode::kInvalidArg,
+               "takes 3 vector inputs per step; training feeds 7");
+  expect_error(tiny_config(fresh_dir("run"), "nonsense 3"), ErrorCode::kFormat, "line 1");
+}
+
+TEST(Trainer, BadSettingsAndMissingSets) {
+  TrainConfig c = tiny_config(fresh_dir("run"));
+  c.epochs = 0;
+  expect_error(c, ErrorCode::kInvalidArg, "epochs must be 1..100000");
+  c = tiny_config(fresh_dir("run"));
+  c.batch_size = 0;
+  expect_error(c, ErrorCode::kInvalidArg, "batch size");
+  c = tiny_config(fresh_dir("run"));
+  c.learning_rate = -1;
+  expect_error(c, ErrorCode::kInvalidArg, "learning rate");
+  c = tiny_config(fresh_dir("run"));
+  c.out_dir.clear();
+  expect_error(c, ErrorCode::kInvalidArg, "run folder");
+  c = tiny_config(fresh_dir("run"));
+  c.set_dir = fresh_dir("empty");
+  expect_error(c, ErrorCode::kIo, "set.json");
+}
+
+TEST(Trainer, CorruptTrainJsonIsAnErrorNamingIt) {
+  const std::string run = fresh_dir("run");
+  TrainConfig c = tiny_config(run);
+  c.epochs = 1;
+  c.max_batches = 1;
+  train_model(c);
+  write_file_atomic(run + "/train.json", "{\"format\": 1");
+  c.resume = true;
+  expect_error(c, ErrorCode::kFormat, "train.json");
+}
+
+}  // namespace
+}  // namespace e2e::train
