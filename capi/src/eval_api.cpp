@@ -9,6 +9,7 @@
 #include "capi/src/api_guard.hpp"
 #include "core/eval/route_benchmark.hpp"
 #include "core/eval/topdown_video.hpp"
+#include "core/eval/trajectory_plot.hpp"
 #include "e2e/e2e.h"
 
 using e2e::ErrorCode;
@@ -44,6 +45,10 @@ e2e_eval_params_t default_eval_params() {
   p.video_path = nullptr;
   p.video_pixels_per_m = v.pixels_per_m;
   p.video_frame_every = v.frame_every;
+  const e2e::agents::ModelDriverOptions d;
+  p.brake_threshold = d.brake_threshold;
+  p.sequence_interval = d.sequence_interval;
+  p.model_threads = d.threads;
   return p;
 }
 
@@ -103,13 +108,19 @@ E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** 
     std::memcpy(&p, params, params->struct_size);
     require_arg(p.agent, "params.agent");
     const e2e::eval::BenchmarkConfig config = benchmark_config(p);
-    auto agent = e2e::eval::make_agent(p.agent);
+    e2e::agents::ModelDriverOptions driver;
+    driver.brake_threshold = p.brake_threshold;
+    driver.sequence_interval = p.sequence_interval;
+    driver.threads = p.model_threads;
+    e2e::require(p.model_threads >= 0, "params.model_threads must be 0 (every core) or more, got " +
+                                           std::to_string(p.model_threads));
+    auto agent = e2e::eval::make_agent(p.agent, driver);
     std::unique_ptr<e2e::eval::TopdownVideo> video;
     if (p.video_path != nullptr) {
       e2e::eval::TopdownVideoOptions v;
       v.pixels_per_m = p.video_pixels_per_m;
       v.frame_every = p.video_frame_every;
-      video = std::make_unique<e2e::eval::TopdownVideo>(p.video_path, v);
+      video = std::make_unique<e2e::eval::TopdownVideo>(p.video_path, v, agent.get());
     }
     auto eval = std::make_unique<e2e_eval>();
     eval->result = e2e::eval::run_route_benchmark(
@@ -179,6 +190,36 @@ E2E_API e2e_status_t e2e_eval_get_run(const e2e_eval_t* eval, int32_t index,
     v.catastrophic = r.failures.catastrophic;
     std::copy(r.infractions.begin(), r.infractions.end(), v.infractions);
     write_sized(v, out);
+  });
+}
+
+E2E_API e2e_status_t e2e_eval_get_trajectory(const e2e_eval_t* eval, int32_t index, float* xy,
+                                             size_t cap_floats, size_t* needed_floats) {
+  return api_call("e2e_eval_get_trajectory", [&] {
+    require_arg(eval, "eval");
+    require_arg(needed_floats, "needed_floats");
+    const auto& runs = eval->result.runs;
+    if (index < 0 || static_cast<std::size_t>(index) >= runs.size()) {
+      fail(ErrorCode::kInvalidArg,
+           "index " + std::to_string(index) + " outside [0, " + std::to_string(runs.size()) + ")");
+    }
+    const std::vector<float>& t = runs[static_cast<std::size_t>(index)].trajectory;
+    *needed_floats = t.size();
+    if (xy == nullptr) return;
+    if (cap_floats < t.size())
+      fail(ErrorCode::kBufferTooSmall, "xy holds " + std::to_string(cap_floats) +
+                                           " floats, the trajectory has " +
+                                           std::to_string(t.size()));
+    std::copy(t.begin(), t.end(), xy);
+  });
+}
+
+E2E_API e2e_status_t e2e_eval_draw_trajectories(const e2e_eval_t* eval, const char* path,
+                                                double pixels_per_m) {
+  return api_call("e2e_eval_draw_trajectories", [&] {
+    require_arg(eval, "eval");
+    require_arg(path, "path");
+    e2e::eval::write_trajectories_png(eval->result, pixels_per_m == 0 ? 3.0 : pixels_per_m, path);
   });
 }
 

@@ -1,5 +1,6 @@
 #include "core/eval/route_benchmark.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -56,9 +57,18 @@ RunResult drive_run(const BenchmarkConfig& config, int index, DrivingAgent& agen
   if (observer) observer->begin(world, index);
   const std::string label =
       "run " + std::to_string(index + 1) + "/" + std::to_string(config.runs) + " ";
+  RunResult r;
+  const auto trajectory_every = static_cast<std::uint64_t>(
+      std::max(1.0, std::round(kTrajectoryEveryS / world.config().control_dt)));
+  const auto record_position = [&] {
+    r.trajectory.push_back(static_cast<float>(world.measurements().pose.position.x));
+    r.trajectory.push_back(static_cast<float>(world.measurements().pose.position.y));
+  };
+  record_position();
   while (!world.done()) {
     world.step(agent.act(world));
     if (observer) observer->frame(world, index);
+    if (world.done() || world.measurements().step % trajectory_every == 0) record_position();
     if (world.measurements().step % kProgressEverySteps == 0) {
       const double pct = 100.0 * world.measurements().route_progress;
       progress.report(static_cast<std::uint64_t>(index),
@@ -67,7 +77,6 @@ RunResult drive_run(const BenchmarkConfig& config, int index, DrivingAgent& agen
   }
   if (observer) observer->end(world, index);
 
-  RunResult r;
   r.index = index;
   r.seed = episode.seed;
   r.weather = episode.weather;
@@ -117,6 +126,7 @@ BenchmarkResult run_route_benchmark(const BenchmarkConfig& config, DrivingAgent&
   BenchmarkResult result;
   for (int i = 0; i < config.runs; ++i) {
     result.runs.push_back(drive_run(config, i, agent, reporter, observer, world));
+    result.routes.push_back(world.route());
     const RunResult& r = result.runs.back();
     reporter.report(static_cast<std::uint64_t>(i + 1),
                     "run " + std::to_string(i + 1) + "/" + std::to_string(config.runs) + " " +

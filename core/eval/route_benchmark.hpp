@@ -9,6 +9,7 @@
 
 #include "core/base/progress.hpp"
 #include "core/eval/driving_agent.hpp"
+#include "core/map/route.hpp"
 #include "core/world/episode_config.hpp"
 #include "core/world/infraction.hpp"
 #include "core/world/world.hpp"
@@ -46,7 +47,12 @@ struct RunResult {
   std::uint64_t steps = 0;
   world::FailureCounts failures;
   std::array<int, world::kInfractionKinds> infractions{};
+  // The ego's path: x, y (m) at the start, every kTrajectoryEveryS of simulated time and at the
+  // end, as x0, y0, x1, y1, ...
+  std::vector<float> trajectory;
 };
+
+inline constexpr double kTrajectoryEveryS = 0.5;
 
 struct MeanStd {
   double mean = 0, std = 0;  // std of the population of runs
@@ -63,6 +69,7 @@ struct BenchmarkSummary {
 struct BenchmarkResult {
   std::vector<RunResult> runs;
   BenchmarkSummary summary;
+  std::vector<map::Route> routes;  // each run's route (sharing the town's network), for drawing
 };
 
 // Sees every episode as it is driven (a top-down video, a recorder).

@@ -1,5 +1,6 @@
-/* The closed-loop route benchmark: N runs of an agent on a town's route, cycling weathers, with
- * the paper's failure counts and CARLA's driving score, and an optional top-down video. */
+/* The closed-loop route benchmark: N runs of an agent (the autopilot or a trained model
+ * checkpoint) on a town's route, cycling weathers, with the paper's failure counts and CARLA's
+ * driving score, each run's trajectory, a plot of them on the map and an optional video. */
 #ifndef E2E_E2E_EVAL_H
 #define E2E_E2E_EVAL_H
 
@@ -15,7 +16,8 @@ typedef struct e2e_eval e2e_eval_t;
 
 typedef struct e2e_eval_params {
   uint32_t struct_size;
-  const char* agent;            /* "autopilot" (the only one so far) */
+  const char* agent;            /* "autopilot", or a model checkpoint: a path ending in .e2e or an
+                                   existing file (RUN/best.e2e), driven from the centre camera */
   const char* town;             /* default "town2" */
   int32_t route;                /* e2e_route_choice_t; RANDOM: a new route per run */
   double random_route_length_m; /* default 1000 */
@@ -27,16 +29,23 @@ typedef struct e2e_eval_params {
   double time_limit_s;          /* 0 (default): the world's automatic limit */
   double stuck_after_s;         /* default 90 */
   int32_t end_on_collision;     /* default 0 */
-  const char* video_path;       /* NULL (default): no video; else an mp4 of the first run */
+  const char* video_path;       /* NULL (default): no video; else an mp4 of the first run, top-down
+                                   (a model agent: its camera view beside the top-down view) */
   double video_pixels_per_m;    /* default 2.5 */
   int32_t video_frame_every;    /* default 4; played at 20 fps: 4x real time at 20 Hz */
   e2e_progress_fn progress;     /* optional; stage "evaluate", done/total in runs */
   void* progress_user;
+  /* A model agent's driver (ignored for the autopilot); see docs/EVALUATE.md. */
+  double brake_threshold;    /* default 0.4: brake only when the predicted brake is above it */
+  int32_t sequence_interval; /* default 3: steps between a sequence model's frames */
+  int32_t model_threads;     /* default 0: every core */
 } e2e_eval_params_t;
 
 E2E_API e2e_status_t e2e_eval_default_params(e2e_eval_params_t* params);
 /* Runs the benchmark (blocking). Unknown agent, town or weather: E2E_ERR_INVALID_ARG naming the
- * valid ones; a cancel from the callback: E2E_ERR_BAD_STATE "cancelled". */
+ * valid ones; a checkpoint agent that is missing: E2E_ERR_IO, corrupt or not a checkpoint:
+ * E2E_ERR_FORMAT, whose image input is not the camera's 180x300x3: E2E_ERR_INVALID_ARG, each
+ * naming the file; a cancel from the callback: E2E_ERR_BAD_STATE "cancelled". */
 E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** out);
 E2E_API e2e_status_t e2e_eval_destroy(e2e_eval_t* eval);
 
@@ -72,6 +81,18 @@ E2E_API e2e_status_t e2e_eval_get_summary(const e2e_eval_t* eval, e2e_eval_summa
 /* Run `index` (0-based, below summary.runs). */
 E2E_API e2e_status_t e2e_eval_get_run(const e2e_eval_t* eval, int32_t index,
                                       e2e_eval_run_result_t* out);
+
+/* Run `index`'s trajectory: x, y (metres, map frame) of the ego at the start, every 0.5 s of
+ * simulated time and at the end, as x0, y0, x1, y1, ... into xy (cap_floats floats). *needed_floats
+ * always gets the count (2 per point); xy NULL is a size query, a short buffer
+ * E2E_ERR_BUFFER_TOO_SMALL. */
+E2E_API e2e_status_t e2e_eval_get_trajectory(const e2e_eval_t* eval, int32_t index, float* xy,
+                                             size_t cap_floats, size_t* needed_floats);
+/* Every run's trajectory on the town map (with the route when all runs share it, and a legend)
+ * as a PNG at `path`, written atomically; pixels_per_m in (0, 20] (0: 3). E2E_ERR_IO naming the
+ * path if it cannot be written. */
+E2E_API e2e_status_t e2e_eval_draw_trajectories(const e2e_eval_t* eval, const char* path,
+                                                double pixels_per_m);
 
 #ifdef __cplusplus
 }
