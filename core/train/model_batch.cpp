@@ -5,14 +5,17 @@
 
 namespace e2e::train {
 
-void check_model_fits(const nn::Model& model, const data::BatchReader& reader,
-                      const std::string& what) {
+void check_model_fits(const nn::Model& model, const data::TrainingSet& set) {
   const nn::ModelSpec& s = model.spec();
+  const std::string& what = set.dir;
+  const int set_steps = s.sequence > 1 && !set.sequences.empty()
+                            ? static_cast<int>(set.sequences.front().rows.size())
+                            : 1;
   const std::string name = "model '" + s.name + "'";
-  require(s.image_h == reader.height() && s.image_w == reader.width() && s.image_c == 3,
+  require(s.image_h == set.height && s.image_w == set.width && s.image_c == 3,
           name + " takes images of " + std::to_string(s.image_h) + "x" + std::to_string(s.image_w) +
               "x" + std::to_string(s.image_c) + ", the images of " + what + " are " +
-              std::to_string(reader.height()) + "x" + std::to_string(reader.width()) + "x3");
+              std::to_string(set.height) + "x" + std::to_string(set.width) + "x3");
   require(s.features_per_step() == agents::kModelFeatures,
           name + " takes " + std::to_string(s.features_per_step()) +
               " vector inputs per step; training feeds " + std::to_string(agents::kModelFeatures) +
@@ -20,9 +23,9 @@ void check_model_fits(const nn::Model& model, const data::BatchReader& reader,
   require(model.outputs() == data::kTargets,
           name + " has " + std::to_string(model.outputs()) + " outputs; the targets are " +
               std::to_string(data::kTargets) + " (steer, throttle, brake)");
-  require(s.sequence == reader.steps(),
+  require(s.sequence == 1 || set.sequences.empty() || s.sequence == set_steps,
           name + " takes sequences of " + std::to_string(s.sequence) + " steps, the sequences of " +
-              what + " have " + std::to_string(reader.steps()) +
+              what + " have " + std::to_string(set_steps) +
               " (prepare the set with --sequence-length " + std::to_string(s.sequence) + ")");
 }
 

@@ -5,15 +5,15 @@
 #include <vector>
 
 #include "core/data/batch_reader.hpp"
+#include "core/data/training_set.hpp"
 #include "core/nn/model/model.hpp"
 
 namespace e2e::train {
 
 // Error(kInvalidArg) naming the mismatch (image size, vector inputs, outputs, or a sequence
-// length other than the set's) when `model` cannot take the batches of `reader`. `what` names
-// the set for the message.
-void check_model_fits(const nn::Model& model, const data::BatchReader& reader,
-                      const std::string& what);
+// length other than the set's) when `model` cannot take the set's samples (a model of sequence
+// 1) or sequences. Checked before a run writes anything.
+void check_model_fits(const nn::Model& model, const data::TrainingSet& set);
 
 // The spec's output names, or output0, output1, ... when it names none.
 std::vector<std::string> output_names(const nn::Model& model);

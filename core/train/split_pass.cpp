@@ -29,8 +29,8 @@ OutputLosses evaluate_split(nn::Model& model, const std::shared_ptr<const data::
   ro.batch_size = options.batch_size;
   ro.shuffle = false;
   ro.threads = options.reader_threads;
+  check_model_fits(model, *set);
   data::BatchReader reader(set, ro);
-  check_model_fits(model, reader, set->dir);
   const std::int64_t total = pass_batches(reader.items(), options.batch_size, options.max_batches);
   OutputLosses losses(model.outputs());
   data::Batch batch;

@@ -145,6 +145,7 @@ void Run::open_or_resume() {
   mo.adam.learning_rate = c_.learning_rate;
   mo.clip_norm = c_.clip_norm;
   model_ = std::make_unique<nn::Model>(spec, mo);
+  check_model_fits(*model_, *set_);
   const std::string kind = spec.sequence > 1 ? "sequences" : "samples";
   const std::int64_t train_items = split_items(*set_, *model_, true);
   const std::int64_t val_items = split_items(*set_, *model_, false);
@@ -209,7 +210,6 @@ void Run::train_epoch(int epoch, OutputLosses& losses) {
   ro.seed = nn::hash_pair(c_.seed, static_cast<std::uint64_t>(epoch));
   ro.threads = c_.reader_threads;
   data::BatchReader reader(set_, ro);
-  check_model_fits(*model_, reader, c_.set_dir);
   data::Batch batch;
   std::vector<float> features;
   const std::uint64_t total = static_cast<std::uint64_t>(batches_per_epoch_) * c_.epochs;

@@ -256,8 +256,11 @@ TEST(Trainer, RefusesToOverwriteOrToResumeWithOtherSettings) {
 }
 
 TEST(Trainer, ModelsThatDoNotFitTheSetAreNamed) {
-  expect_error(tiny_config(fresh_dir("run"), nn::testing::kTinyCnn), ErrorCode::kInvalidArg,
+  const std::string run = fresh_dir("run");
+  expect_error(tiny_config(run, nn::testing::kTinyCnn), ErrorCode::kInvalidArg,
                "takes images of 12x16x3, the images of");
+  EXPECT_FALSE(fs::exists(run + "/train.json"));  // nothing written: a fixed rerun may start
+
   std::string three = kSetLstm;
   three.replace(three.find("sequence 5"), 10, "sequence 3");
   expect_error(tiny_config(fresh_dir("run"), three), ErrorCode::kInvalidArg,

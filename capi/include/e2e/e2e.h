@@ -8,6 +8,7 @@
 #include "e2e/e2e_base.h"
 #include "e2e/e2e_map.h"
 #include "e2e/e2e_model.h"
+#include "e2e/e2e_train.h"
 #include "e2e/e2e_world.h"
 #include "e2e/e2e_data.h"
 #include "e2e/e2e_render.h"
