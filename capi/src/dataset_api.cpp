@@ -15,6 +15,7 @@ using e2e::capi::require_arg;
 using e2e::capi::require_params;
 
 struct e2e_dataset {
+  std::shared_ptr<const e2e::data::TrainingSet> set;
   std::unique_ptr<e2e::data::BatchReader> reader;
   e2e::data::Batch batch;
 };
@@ -32,6 +33,7 @@ e2e_dataset_params_t default_dataset_params() {
   p.seed = o.seed;
   p.threads = o.threads;
   p.prefetch = o.prefetch;
+  p.skip_bad = o.skip_bad;
   return p;
 }
 
@@ -74,8 +76,10 @@ E2E_API e2e_status_t e2e_dataset_open(const char* set_dir, const e2e_dataset_par
     o.seed = p.seed;
     o.threads = p.threads;
     o.prefetch = p.prefetch;
+    o.skip_bad = p.skip_bad != 0;
     auto ds = std::make_unique<e2e_dataset>();
-    ds->reader = std::make_unique<e2e::data::BatchReader>(e2e::data::load_training_set(set_dir), o);
+    ds->set = e2e::data::load_training_set(set_dir, o.skip_bad);
+    ds->reader = std::make_unique<e2e::data::BatchReader>(ds->set, o);
     *out = ds.release();
   });
 }
@@ -99,6 +103,8 @@ E2E_API e2e_status_t e2e_dataset_get_info(const e2e_dataset_t* dataset, e2e_data
     v.measurements = e2e::data::kMeasurementsPerStep;
     v.targets = e2e::data::kTargets;
     v.batch_size = r.batch_size();
+    v.skipped_items = r.skipped_items();
+    v.skipped_at_open = dataset->set->bad.total();
     std::memcpy(out, &v, std::min<std::size_t>(out->struct_size, sizeof(v)));
   });
 }

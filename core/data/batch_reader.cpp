@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <cstring>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -13,6 +14,12 @@
 #include "core/map/seeded_random.hpp"
 
 namespace e2e::data {
+namespace {
+
+// Messages of skipped items kept for people (the count has them all).
+constexpr std::size_t kMaxSkippedProblems = 20;
+
+}  // namespace
 
 BatchReader::BatchReader(std::shared_ptr<const TrainingSet> set, const BatchReaderOptions& options)
     : set_(std::move(set)), options_(options) {
@@ -26,6 +33,7 @@ BatchReader::BatchReader(std::shared_ptr<const TrainingSet> set, const BatchRead
   require(!items_.empty(), set_->dir + ": the " + (options_.train ? "train" : "val") +
                                " split has no " + (options_.sequences ? "sequences" : "samples"));
   steps_ = static_cast<int>(items_.front()->rows.size());
+  bad_.assign(items_.size(), 0);
   producer_ = std::thread([this] { produce(); });
 }
 
@@ -47,6 +55,11 @@ void BatchReader::next(Batch& out) {
   ready_.pop_front();
   lock.unlock();
   ready_changed_.notify_all();
+}
+
+std::vector<std::string> BatchReader::skipped_problems() const {
+  std::lock_guard lock(mutex_);
+  return skipped_problems_;
 }
 
 void BatchReader::produce() {
@@ -72,11 +85,14 @@ void BatchReader::produce() {
           for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[r.index(i)]);
         }
       }
-      const std::size_t end =
-          std::min(order.size(), pos + static_cast<std::size_t>(options_.batch_size));
-      std::vector<const IndexItem*> chosen;
-      for (std::size_t i = pos; i < end; ++i) chosen.push_back(items_[order[i]]);
-      pos = end;
+      // The next batch_size items not known to be bad (the shuffle stays that of all items, so
+      // skipping does not change which batch a good item lands in within its epoch's order).
+      std::vector<std::size_t> chosen;
+      while (pos < order.size() && chosen.size() < static_cast<std::size_t>(options_.batch_size)) {
+        if (!bad_[order[pos]]) chosen.push_back(order[pos]);
+        ++pos;
+      }
+      if (chosen.empty()) continue;  // the rest of the epoch was known to be bad
       Batch batch;
       {
         std::lock_guard lock(mutex_);
@@ -88,6 +104,10 @@ void BatchReader::produce() {
       batch.epoch = epoch;
       fill(batch, chosen);
       std::lock_guard lock(mutex_);
+      if (batch.count == 0) {  // every item drawn was bad: nothing to hand out
+        spare_.push_back(std::move(batch));
+        continue;
+      }
       ready_.push_back(std::move(batch));
       ready_changed_.notify_all();
     }
@@ -98,10 +118,11 @@ void BatchReader::produce() {
   }
 }
 
-void BatchReader::fill(Batch& batch, const std::vector<const IndexItem*>& items) {
-  const std::size_t n = items.size(), steps = static_cast<std::size_t>(steps_);
+void BatchReader::fill(Batch& batch, const std::vector<std::size_t>& chosen) {
+  const std::size_t n = chosen.size(), steps = static_cast<std::size_t>(steps_);
   const std::size_t bytes = image_bytes();
   batch.count = static_cast<int>(n);
+  batch.skipped = 0;
   batch.images.resize(n * steps * bytes);
   batch.measurements.resize(n * steps * kMeasurementsPerStep);
   batch.hlc.resize(n * steps);
@@ -111,7 +132,7 @@ void BatchReader::fill(Batch& batch, const std::vector<const IndexItem*>& items)
   const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t k = 0; k < n * steps; ++k) {
-    const IndexItem& it = *items[k / steps];
+    const IndexItem& it = *items_[chosen[k / steps]];
     const EpisodeRecord& ep = set_->episodes[static_cast<std::size_t>(it.episode)];
     const LogRow& row = ep.rows[it.rows[k % steps]];
     const std::string path =
@@ -142,13 +163,50 @@ void BatchReader::fill(Batch& batch, const std::vector<const IndexItem*>& items)
       errors[k] = path + ": " + e.what();
     }
   }
-  for (std::size_t k = 0; k < n * steps; ++k)
-    if (!errors[k].empty()) fail(missing[k] ? ErrorCode::kIo : ErrorCode::kFormat, errors[k]);
+  if (!options_.skip_bad)
+    for (std::size_t k = 0; k < n * steps; ++k)
+      if (!errors[k].empty()) fail(missing[k] ? ErrorCode::kIo : ErrorCode::kFormat, errors[k]);
+
+  // Good items move down over the bad ones, in order.
+  std::size_t kept = 0;
+  const std::size_t per_item_m = steps * kMeasurementsPerStep;
   for (std::size_t i = 0; i < n; ++i) {
-    batch.targets[i * kTargets + 0] = items[i]->steer;
-    batch.targets[i * kTargets + 1] = items[i]->throttle;
-    batch.targets[i * kTargets + 2] = items[i]->brake;
+    std::size_t bad_step = steps;
+    for (std::size_t s = 0; s < steps && bad_step == steps; ++s)
+      if (!errors[i * steps + s].empty()) bad_step = s;
+    if (bad_step < steps) {
+      const std::size_t k = i * steps + bad_step;
+      bad_[chosen[i]] = 1;
+      const std::int64_t skipped = skipped_items_.fetch_add(1) + 1;
+      {
+        std::lock_guard lock(mutex_);
+        if (skipped_problems_.size() < kMaxSkippedProblems) skipped_problems_.push_back(errors[k]);
+      }
+      if (skipped == static_cast<std::int64_t>(items_.size()))
+        fail(missing[k] ? ErrorCode::kIo : ErrorCode::kFormat,
+             set_->dir + ": every item of the split has a bad image (the last: " + errors[k] + ")");
+      continue;
+    }
+    if (kept != i) {
+      std::memcpy(batch.images.data() + kept * steps * bytes,
+                  batch.images.data() + i * steps * bytes, steps * bytes);
+      std::memcpy(batch.measurements.data() + kept * per_item_m,
+                  batch.measurements.data() + i * per_item_m, per_item_m * sizeof(float));
+      std::memcpy(batch.hlc.data() + kept * steps, batch.hlc.data() + i * steps,
+                  steps * sizeof(std::int32_t));
+    }
+    const IndexItem& it = *items_[chosen[i]];
+    batch.targets[kept * kTargets + 0] = it.steer;
+    batch.targets[kept * kTargets + 1] = it.throttle;
+    batch.targets[kept * kTargets + 2] = it.brake;
+    ++kept;
   }
+  batch.count = static_cast<int>(kept);
+  batch.skipped = static_cast<int>(n - kept);
+  batch.images.resize(kept * steps * bytes);
+  batch.measurements.resize(kept * per_item_m);
+  batch.hlc.resize(kept * steps);
+  batch.targets.resize(kept * kTargets);
 }
 
 }  // namespace e2e::data

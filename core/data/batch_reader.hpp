@@ -7,13 +7,19 @@
 // measurements B x S x 3 (speed / 100, speed limit / 100, red light 0/1: the models' inputs as in
 // the paper's code), hlc B x S and targets B x 3 (steer, throttle, brake). Epochs follow each
 // other; the last batch of an epoch may be short. A missing image is Error(kIo), one that does not
-// decode Error(kFormat), each naming the file; it surfaces from next().
+// decode (or has the wrong size) Error(kFormat), each naming the file; it surfaces from next().
+// With skip_bad such an item (a sample, or a sequence with one bad step) is left out instead: the
+// batch it was drawn into comes out shorter (Batch::skipped says by how many), the reader counts
+// it once (skipped_items()) and leaves it out of later epochs without reading it again. Only when
+// every item of the split has turned out bad does next() raise the last error.
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -33,11 +39,13 @@ struct BatchReaderOptions {
   std::uint64_t seed = 0;
   int threads = 0;  // decoders; 0: all cores
   int prefetch = 2;
+  bool skip_bad = false;  // leave items with a missing or undecodable image out (see above)
 };
 
 struct Batch {
   int count = 0;
   int epoch = 0;
+  int skipped = 0;  // items drawn into this batch and left out as bad (skip_bad)
   std::vector<std::uint8_t> images;
   std::vector<float> measurements;
   std::vector<std::int32_t> hlc;
@@ -62,15 +70,24 @@ class BatchReader {
   // Takes the next batch (its buffers are swapped into `out`, whose old ones are reused).
   void next(Batch& out);
 
+  // Items left out as bad so far (skip_bad), each counted once, and the first messages.
+  std::int64_t skipped_items() const { return skipped_items_.load(); }
+  std::vector<std::string> skipped_problems() const;
+
  private:
   void produce();
-  void fill(Batch& batch, const std::vector<const IndexItem*>& items);
+  // Decodes the items (indices into items_) into the batch; with skip_bad, bad ones are marked
+  // in bad_ and compacted away.
+  void fill(Batch& batch, const std::vector<std::size_t>& chosen);
 
   std::shared_ptr<const TrainingSet> set_;
   BatchReaderOptions options_;
   int steps_ = 1;
   std::vector<const IndexItem*> items_;
-  std::mutex mutex_;
+  std::vector<char> bad_;  // per item, written by the producer thread only
+  std::atomic<std::int64_t> skipped_items_{0};
+  std::vector<std::string> skipped_problems_;  // guarded by mutex_
+  mutable std::mutex mutex_;
   std::condition_variable ready_changed_;
   std::deque<Batch> ready_;
   std::vector<Batch> spare_;

@@ -191,6 +191,16 @@ std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
   return out;
 }
 
+// The recording as set.json names it: relative to the set folder, so that a set moved together
+// with its recording still finds it (symbolic links resolved first, so that ".." means what it
+// says); the absolute path when there is no relative one.
+std::string source_relative_to(const std::string& recording_dir, const std::string& set_dir) {
+  const fs::path rec = fs::weakly_canonical(fs::absolute(recording_dir));
+  const fs::path set = fs::weakly_canonical(fs::absolute(set_dir));
+  const fs::path rel = rec.lexically_relative(set);
+  return rel.empty() ? rec.string() : rel.string();
+}
+
 double small_share(const std::vector<IndexItem>& items, double small) {
   if (items.empty()) return 0;
   std::size_t n = 0;
@@ -254,7 +264,8 @@ PrepareResult prepare_training_set(const std::string& recording_dir, const Prepa
   const std::string set =
       JsonObject()
           .add_raw("summary", summary)
-          .add("source", fs::absolute(recording_dir).lexically_normal().string())
+          .add("source", source_relative_to(recording_dir, o.out))
+          .add("source_absolute", fs::weakly_canonical(fs::absolute(recording_dir)).string())
           .add("image_width", cam.width)
           .add("image_height", cam.height)
           .add_raw("train_episodes", train_names + "]")

@@ -7,6 +7,27 @@
 #include "core/data/json_text.hpp"
 
 namespace e2e::data {
+namespace {
+
+// set.json's "source": relative to the set folder (sets made since the recording could move with
+// them) or absolute (older sets). A relative one that leads nowhere falls back to
+// "source_absolute", for a set moved without its recording.
+std::string resolve_source(const JsonValue& json, const std::string& set_dir,
+                           const std::string& set_path) {
+  namespace fs = std::filesystem;
+  const fs::path source(json.at("source", set_path).as_string(set_path + " source"));
+  if (source.is_absolute()) return source.string();
+  const fs::path beside = (fs::path(set_dir) / source).lexically_normal();
+  if (fs::exists(beside) || !json.has("source_absolute")) return beside.string();
+  const std::string absolute =
+      json.at("source_absolute", set_path).as_string(set_path + " source_absolute");
+  if (fs::exists(absolute)) return absolute;
+  fail(ErrorCode::kIo, set_path + ": the recording is missing: neither " + beside.string() +
+                           " (source, relative to the set) nor " + absolute +
+                           " (source_absolute) exists");
+}
+
+}  // namespace
 
 std::shared_ptr<const TrainingSet> load_training_set(const std::string& set_dir, bool skip_bad) {
   namespace fs = std::filesystem;
@@ -16,7 +37,7 @@ std::shared_ptr<const TrainingSet> load_training_set(const std::string& set_dir,
   if (!fs::exists(set_path))
     fail(ErrorCode::kIo, set_path + ": missing set.json (make the set with ./e2e prepare)");
   const JsonValue json = parse_json(read_file(set_path), set_path);
-  set->source = json.at("source", set_path).as_string(set_path + " source");
+  set->source = resolve_source(json, set_dir, set_path);
   set->width = static_cast<int>(json.at("image_width", set_path).as_int(set_path));
   set->height = static_cast<int>(json.at("image_height", set_path).as_int(set_path));
   RecordingOptions ro;

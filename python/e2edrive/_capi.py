@@ -40,6 +40,8 @@ def declare(lib):
     _declare_eval(lib)
     # ---- render (e2e_render.h) ----
     _declare_render(lib)
+    # ---- train (e2e_train.h) ----
+    _declare_train(lib)
 
 
 class MapInfo(C.Structure):
@@ -367,7 +369,8 @@ class EvalParams(C.Structure):
                 ('stuck_after_s', C.c_double), ('end_on_collision', C.c_int32),
                 ('video_path', C.c_char_p), ('video_pixels_per_m', C.c_double),
                 ('video_frame_every', C.c_int32), ('progress', PROGRESS_FN),
-                ('progress_user', C.c_void_p)]
+                ('progress_user', C.c_void_p), ('brake_threshold', C.c_double),
+                ('sequence_interval', C.c_int32), ('model_threads', C.c_int32)]
 
 
 class EvalRunResult(C.Structure):
@@ -406,6 +409,11 @@ def _declare_eval(lib):
     _fn(lib, 'e2e_eval_get_summary', c_status, VP, P(EvalSummary))
     # e2e_status_t e2e_eval_get_run(const e2e_eval_t* eval, int32_t index, e2e_eval_run_result_t* out);
     _fn(lib, 'e2e_eval_get_run', c_status, VP, C.c_int32, P(EvalRunResult))
+    # e2e_status_t e2e_eval_get_trajectory(const e2e_eval_t* eval, int32_t index, float* xy, size_t cap_floats, size_t* needed_floats);
+    _fn(lib, 'e2e_eval_get_trajectory', c_status, VP, C.c_int32, P(C.c_float), C.c_size_t,
+        P(C.c_size_t))
+    # e2e_status_t e2e_eval_draw_trajectories(const e2e_eval_t* eval, const char* path, double pixels_per_m);
+    _fn(lib, 'e2e_eval_draw_trajectories', c_status, VP, C.c_char_p, C.c_double)
 
 
 # ---- data (e2e_data.h) ----
@@ -452,14 +460,15 @@ class DatasetParams(C.Structure):
     # typedef struct e2e_dataset_params {...} e2e_dataset_params_t;
     _fields_ = [('struct_size', C.c_uint32), ('split', C.c_char_p), ('sequences', C.c_int32),
                 ('batch_size', C.c_int32), ('shuffle', C.c_int32), ('seed', C.c_uint64),
-                ('threads', C.c_int32), ('prefetch', C.c_int32)]
+                ('threads', C.c_int32), ('prefetch', C.c_int32), ('skip_bad', C.c_int32)]
 
 
 class DatasetInfo(C.Structure):
     # typedef struct e2e_dataset_info {...} e2e_dataset_info_t;
     _fields_ = [('struct_size', C.c_uint32), ('items', C.c_int64), ('steps', C.c_int32),
                 ('height', C.c_int32), ('width', C.c_int32), ('channels', C.c_int32),
-                ('measurements', C.c_int32), ('targets', C.c_int32), ('batch_size', C.c_int32)]
+                ('measurements', C.c_int32), ('targets', C.c_int32), ('batch_size', C.c_int32),
+                ('skipped_items', C.c_int64), ('skipped_at_open', C.c_int64)]
 
 
 def _declare_data(lib):
@@ -492,3 +501,56 @@ def _declare_data(lib):
     #     float* targets, size_t targets_count, int32_t* count, int32_t* epoch);
     _fn(lib, 'e2e_dataset_next', c_status, VP, VP, S, VP, S, VP, S, VP, S, P(C.c_int32),
         P(C.c_int32))
+
+
+# ---- train (e2e_train.h) ----
+MAX_OUTPUTS = 16        # E2E_MAX_OUTPUTS
+OUTPUT_NAME_SIZE = 32   # E2E_OUTPUT_NAME_SIZE
+
+
+class TrainParams(C.Structure):
+    # typedef struct e2e_train_params {...} e2e_train_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('set_dir', C.c_char_p), ('model', C.c_char_p),
+                ('out', C.c_char_p), ('epochs', C.c_int32), ('batch_size', C.c_int32),
+                ('seed', C.c_uint64), ('threads', C.c_int32), ('reader_threads', C.c_int32),
+                ('resume', C.c_int32), ('patience', C.c_int32), ('learning_rate', C.c_double),
+                ('clip_norm', C.c_double), ('max_batches', C.c_int64),
+                ('progress', PROGRESS_FN), ('progress_user', C.c_void_p)]
+
+
+class TrainResult(C.Structure):
+    # typedef struct e2e_train_result {...} e2e_train_result_t;
+    _fields_ = [('struct_size', C.c_uint32), ('epochs_completed', C.c_int32),
+                ('epochs_run', C.c_int32), ('best_epoch', C.c_int32),
+                ('stopped_early', C.c_int32), ('finished', C.c_int32), ('resumed', C.c_int32),
+                ('best_val_loss', C.c_double), ('train_items', C.c_int64),
+                ('val_items', C.c_int64), ('items_per_s', C.c_double), ('elapsed_s', C.c_double)]
+
+
+class TestLossParams(C.Structure):
+    # typedef struct e2e_test_loss_params {...} e2e_test_loss_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('split', C.c_char_p), ('batch_size', C.c_int32),
+                ('threads', C.c_int32), ('reader_threads', C.c_int32),
+                ('progress', PROGRESS_FN), ('progress_user', C.c_void_p)]
+
+
+class TestLossResult(C.Structure):
+    # typedef struct e2e_test_loss_result {...} e2e_test_loss_result_t;
+    _fields_ = [('struct_size', C.c_uint32), ('loss', C.c_double), ('outputs', C.c_int32),
+                ('per_output', C.c_double * MAX_OUTPUTS),
+                ('output_names', (C.c_char * OUTPUT_NAME_SIZE) * MAX_OUTPUTS),
+                ('items', C.c_int64)]
+
+
+def _declare_train(lib):
+    P, CP = C.POINTER, C.c_char_p
+    # e2e_status_t e2e_train_default_params(e2e_train_params_t* params);
+    _fn(lib, 'e2e_train_default_params', c_status, P(TrainParams))
+    # e2e_status_t e2e_train_run(const e2e_train_params_t* params, e2e_train_result_t* out);
+    _fn(lib, 'e2e_train_run', c_status, P(TrainParams), P(TrainResult))
+    # e2e_status_t e2e_test_loss_default_params(e2e_test_loss_params_t* params);
+    _fn(lib, 'e2e_test_loss_default_params', c_status, P(TestLossParams))
+    # e2e_status_t e2e_test_loss_run(const char* checkpoint_path, const char* set_dir,
+    #                                const e2e_test_loss_params_t* params,
+    #                                e2e_test_loss_result_t* out);
+    _fn(lib, 'e2e_test_loss_run', c_status, CP, CP, P(TestLossParams), P(TestLossResult))

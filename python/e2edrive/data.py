@@ -141,23 +141,26 @@ class Dataset(Handle):
     """Batches of a training set's split, decoded ahead on native threads. next() returns
     (images uint8 [B, S, H, W, 3], measurements float32 [B, S, 3], hlc int32 [B, S],
     targets float32 [B, 3], epoch) with S = 1 for samples (the S axis is kept so that samples and
-    sequences look alike); B is smaller for the last batch of an epoch."""
+    sequences look alike); B is smaller for the last batch of an epoch.
+
+    skip_bad=True leaves out items whose image went missing or does not decode (their batch comes
+    out shorter; `skipped` counts them, each once, and they stay out of later epochs) and the bad
+    index lines or log rows met on opening (`skipped_at_open`); without it such an image is an
+    error naming the file."""
     _destroy = 'e2e_dataset_destroy'
 
     def __init__(self, set_dir, split='train', sequences=False, batch_size=32, shuffle=True,
-                 seed=0, threads=0, prefetch=2):
+                 seed=0, threads=0, prefetch=2, skip_bad=False):
         lib = load()
         p = _struct(_capi.DatasetParams, 'e2e_dataset_default_params')
         split_b = str(split).encode()
         p.split, p.sequences, p.batch_size = split_b, int(bool(sequences)), int(batch_size)
         p.shuffle, p.seed = int(bool(shuffle)), int(seed) & 0xFFFFFFFFFFFFFFFF
-        p.threads, p.prefetch = int(threads), int(prefetch)
+        p.threads, p.prefetch, p.skip_bad = int(threads), int(prefetch), int(bool(skip_bad))
         ptr = C.c_void_p()
         check(lib.e2e_dataset_open(str(set_dir).encode(), C.byref(p), C.byref(ptr)))
         super().__init__(ptr)
-        info = _capi.DatasetInfo()
-        info.struct_size = C.sizeof(info)
-        check(lib.e2e_dataset_get_info(self, C.byref(info)))
+        info = self._info()
         self.items, self.steps = info.items, info.steps
         self.height, self.width = info.height, info.width
         self.batch_size = info.batch_size
@@ -167,6 +170,22 @@ class Dataset(Handle):
         self._measurements = np.empty((b, s, info.measurements), np.float32)
         self._hlc = np.empty((b, s), np.int32)
         self._targets = np.empty((b, info.targets), np.float32)
+
+    def _info(self):
+        info = _capi.DatasetInfo()
+        info.struct_size = C.sizeof(info)
+        check(self._lib.e2e_dataset_get_info(self, C.byref(info)))
+        return info
+
+    @property
+    def skipped(self):
+        """Items left out as bad so far (skip_bad)."""
+        return self._info().skipped_items
+
+    @property
+    def skipped_at_open(self):
+        """Episodes, log rows and index lines left out as bad when the set was opened."""
+        return self._info().skipped_at_open
 
     def __len__(self):
         return self.items

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstring>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -100,6 +102,162 @@ TEST(BatchReader, MissingImageSurfacesFromNextNamingTheFile) {
     EXPECT_EQ(e.code(), ErrorCode::kIo);
     EXPECT_NE(std::string(e.what()).find(".png: missing image"), std::string::npos) << e.what();
   }
+}
+
+// The image of `it`'s step `k`.
+std::string image_path(const TrainingSet& set, const IndexItem& it, std::size_t k) {
+  const EpisodeRecord& ep = set.episodes[static_cast<std::size_t>(it.episode)];
+  return ep.dir + "/" +
+         image_file(ep.rows[it.rows[k]].frame,
+                    ep.meta.cameras[static_cast<std::size_t>(it.camera)].name);
+}
+
+// After prepare, one left image is cut in half and (delete_one) one centre image deleted.
+struct DamagedSet {
+  std::shared_ptr<const TrainingSet> set;
+  std::string deleted, truncated;
+};
+
+DamagedSet damaged_set(bool delete_one = true) {
+  DamagedSet d;
+  d.set = load_training_set(prepared_set());
+  for (const IndexItem& it : d.set->samples) {
+    if (!it.train) continue;
+    const std::string path = image_path(*d.set, it, 0);
+    const std::string& cam = d.set->episodes[static_cast<std::size_t>(it.episode)]
+                                 .meta.cameras[static_cast<std::size_t>(it.camera)]
+                                 .name;
+    if (d.deleted.empty() && cam == "center") d.deleted = path;
+    if (d.truncated.empty() && cam == "left") d.truncated = path;
+  }
+  EXPECT_FALSE(d.deleted.empty());
+  EXPECT_FALSE(d.truncated.empty());
+  if (delete_one)
+    std::filesystem::remove(d.deleted);
+  else
+    d.deleted.clear();
+  std::filesystem::resize_file(d.truncated, std::filesystem::file_size(d.truncated) / 2);
+  return d;
+}
+
+// Train items that use `path`, or (empty path) either damaged image.
+std::int64_t items_using(const DamagedSet& d, const std::vector<IndexItem>& items,
+                         const std::string& path = {}) {
+  std::int64_t n = 0;
+  for (const IndexItem& it : items) {
+    if (!it.train) continue;
+    bool uses = false;
+    for (std::size_t k = 0; k < it.rows.size(); ++k) {
+      const std::string p = image_path(*d.set, it, k);
+      uses = uses || (path.empty() ? p == d.deleted || p == d.truncated : p == path);
+    }
+    n += uses ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(BatchReader, SkipBadLeavesOutItemsWhoseImagesWentBadAndCountsEachOnce) {
+  const DamagedSet d = damaged_set();
+  for (const bool sequences : {false, true}) {
+    const std::vector<IndexItem>& all = sequences ? d.set->sequences : d.set->samples;
+    const std::int64_t bad = items_using(d, all);
+    ASSERT_GT(bad, 0) << sequences;
+    BatchReaderOptions o;
+    o.sequences = sequences;
+    o.batch_size = 8;
+    o.skip_bad = true;
+    BatchReader reader(d.set, o);
+    const std::int64_t items = reader.items();
+    std::array<std::int64_t, 2> served{}, skipped{};
+    Batch b;
+    while (true) {
+      reader.next(b);
+      if (b.epoch > 1) break;
+      ASSERT_GT(b.count, 0);
+      ASSERT_LE(b.count + b.skipped, 8);
+      EXPECT_EQ(b.images.size(), static_cast<std::size_t>(b.count) * reader.steps() * 24 * 40 * 3);
+      EXPECT_EQ(b.targets.size(), static_cast<std::size_t>(b.count) * 3);
+      served[static_cast<std::size_t>(b.epoch)] += b.count;
+      skipped[static_cast<std::size_t>(b.epoch)] += b.skipped;
+    }
+    EXPECT_EQ(served[0], items - bad) << sequences;
+    EXPECT_EQ(served[1], items - bad) << sequences;
+    EXPECT_EQ(skipped[0], bad) << sequences;
+    EXPECT_EQ(skipped[1], 0) << sequences;  // known bad items are not drawn again
+    EXPECT_EQ(reader.skipped_items(), bad) << sequences;
+    std::string problems;
+    for (const std::string& m : reader.skipped_problems()) problems += m + "\n";
+    // Each damaged image its items use is named with what is wrong with it.
+    EXPECT_EQ(problems.find(d.deleted + ": missing image") != std::string::npos,
+              items_using(d, all, d.deleted) > 0)
+        << problems;
+    EXPECT_EQ(problems.find(d.truncated + ": cannot decode") != std::string::npos,
+              items_using(d, all, d.truncated) > 0)
+        << problems;
+  }
+}
+
+TEST(BatchReader, SkipBadKeepsTheGoodItemsImagesInputsAndTargetsTogether) {
+  const DamagedSet d = damaged_set();
+  BatchReaderOptions o;
+  o.batch_size = 65536;  // the whole split in one batch, in index order
+  o.shuffle = false;
+  o.skip_bad = true;
+  BatchReader reader(d.set, o);
+  Batch b;
+  reader.next(b);
+  std::vector<const IndexItem*> good;
+  for (const IndexItem& it : d.set->samples) {
+    const std::string path = image_path(*d.set, it, 0);
+    if (it.train && path != d.deleted && path != d.truncated) good.push_back(&it);
+  }
+  ASSERT_EQ(b.count, static_cast<int>(good.size()));
+  for (std::size_t i = 0; i < good.size(); ++i) {
+    EXPECT_EQ(b.targets[i * 3], good[i]->steer) << i;
+    const EpisodeRecord& ep = d.set->episodes[static_cast<std::size_t>(good[i]->episode)];
+    EXPECT_EQ(b.hlc[i], ep.rows[good[i]->rows[0]].hlc) << i;
+  }
+  const IndexItem& last = *good.back();
+  cv::Mat bgr = cv::imread(image_path(*d.set, last, 0));
+  apply_augmentation(bgr, augmentation_from_id(last.augment), last.augment_seed);
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  const std::size_t bytes = 24 * 40 * 3;
+  EXPECT_EQ(std::memcmp(rgb.data, b.images.data() + (good.size() - 1) * bytes, bytes), 0);
+}
+
+TEST(BatchReader, TruncatedImageWithoutSkipBadIsAFormatErrorNamingIt) {
+  const DamagedSet d = damaged_set(/*delete_one=*/false);
+  BatchReaderOptions o;
+  o.batch_size = 65536;
+  BatchReader reader(d.set, o);
+  Batch b;
+  try {
+    reader.next(b);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kFormat);
+    EXPECT_EQ(std::string(e.what()).find(d.truncated + ": cannot decode the PNG"), 0u) << e.what();
+  }
+}
+
+TEST(BatchReader, SkipBadWithEveryImageGoneIsStillAnError) {
+  const auto set = load_training_set(prepared_set());
+  for (const EpisodeRecord& ep : set->episodes) std::filesystem::remove_all(ep.dir + "/images");
+  BatchReaderOptions o;
+  o.skip_bad = true;
+  BatchReader reader(set, o);
+  Batch b;
+  try {
+    reader.next(b);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kIo);
+    EXPECT_NE(std::string(e.what()).find("every item of the split has a bad image"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(reader.skipped_items(), reader.items());
 }
 
 TEST(BatchReader, MissingSetJsonIsAnIoError) {

@@ -106,6 +106,10 @@ typedef struct e2e_dataset_params {
   uint64_t seed;      /* default 0 */
   int32_t threads;    /* decoders; 0 (default): all cores */
   int32_t prefetch;   /* batches decoded ahead; default 2 */
+  int32_t skip_bad;   /* default 0; 1: items whose image went missing or does not decode are
+                         left out and counted (e2e_dataset_info_t.skipped_items), so a batch
+                         may come out shorter than batch_size; bad index lines and log rows of
+                         the set are left out too (info.skipped_at_open) */
 } e2e_dataset_params_t;
 
 typedef struct e2e_dataset_info {
@@ -116,6 +120,9 @@ typedef struct e2e_dataset_info {
   int32_t measurements; /* per image: speed/100, speed_limit/100, red light (0/1) */
   int32_t targets;      /* per item: steer, throttle, brake */
   int32_t batch_size;
+  int64_t skipped_items;   /* skip_bad: items left out as bad so far (each counted once; they
+                              stay out of later epochs) */
+  int64_t skipped_at_open; /* skip_bad: episodes, log rows and index lines left out on open */
 } e2e_dataset_info_t;
 
 E2E_API e2e_status_t e2e_dataset_default_params(e2e_dataset_params_t* params);
@@ -125,9 +132,10 @@ E2E_API e2e_status_t e2e_dataset_destroy(e2e_dataset_t* dataset);
 E2E_API e2e_status_t e2e_dataset_get_info(const e2e_dataset_t* dataset, e2e_dataset_info_t* out);
 /* The next batch, in caller buffers sized for batch_size items: images batch x steps x H x W x 3
  * uint8 (RGB), measurements batch x steps x 3 float, hlc batch x steps int32, targets batch x 3
- * float. *count gets the items filled (fewer than batch_size at the end of an epoch), *epoch the
- * epoch they belong to (from 0). A missing or corrupt image: E2E_ERR_IO / E2E_ERR_FORMAT naming it.
- */
+ * float. *count gets the items filled (fewer than batch_size at the end of an epoch, or with
+ * skip_bad when bad items were left out; never 0), *epoch the epoch they belong to (from 0). A
+ * missing or corrupt image: E2E_ERR_IO / E2E_ERR_FORMAT naming it (with skip_bad only once every
+ * item of the split has turned out bad). */
 E2E_API e2e_status_t e2e_dataset_next(e2e_dataset_t* dataset, uint8_t* images, size_t images_bytes,
                                       float* measurements, size_t measurements_count, int32_t* hlc,
                                       size_t hlc_count, float* targets, size_t targets_count,
