@@ -1,4 +1,5 @@
-"""./e2e evaluate and ./e2e bench sim|locate through the CLI: the JSON contract and bad input."""
+"""./e2e evaluate and ./e2e bench sim|locate through the CLI: the JSON contract, a trained-model
+checkpoint as the agent (with the --out files) and bad input."""
 import json
 import os
 import subprocess
@@ -55,15 +56,108 @@ def test_evaluate_video(tmp_path):
 @pytest.mark.parametrize('args, needle', [
     (['--town', 'town9'], 'unknown town'),
     (['--weathers', 'Foggy'], 'Foggy'),
-    (['--agent', 'runs/best.e2e'], 'not available yet'),
+    (['--agent', 'runs/best.e2e'], 'no such checkpoint file'),
     (['--agent', 'human'], "'autopilot'"),
     (['--runs', '0'], '--runs'),
+    (['--sequence-interval', '0'], '--sequence-interval'),
+    (['--model-threads', '-1'], '--model-threads'),
 ])
 def test_evaluate_bad_input_one_line(args, needle):
     r = cli('evaluate', '--runs', '1', '--vehicles', '0', '--time-limit', '1', '--json', *args)
     assert r.returncode != 0
     lines = [l for l in r.stderr.splitlines() if l.strip()]
     assert len(lines) == 1 and needle in lines[0], r.stderr
+    assert r.stdout == ''
+
+
+def _checkpoint(tmp_path, spec='cnn', name='best.e2e'):
+    """An untrained model's checkpoint: random weights drive badly, but they drive."""
+    sys.path.insert(0, os.path.join(ROOT, 'python'))
+    import e2edrive
+    path = tmp_path / 'run' / name
+    path.parent.mkdir(exist_ok=True)
+    e2edrive.Model(spec, threads=1).save(str(path))
+    return path
+
+
+def test_evaluate_checkpoint_agent_writes_the_report_files(tmp_path):
+    checkpoint = _checkpoint(tmp_path)
+    out_dir = tmp_path / 'eval'
+    r = cli('evaluate', '--agent', str(checkpoint), '--town', 'town2', '--runs', '1',
+            '--vehicles', '2', '--time-limit', '3', '--model-threads', '1', '--json',
+            '--out', str(out_dir))
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert set(out) >= {'runs', 'summary'}
+    (run,) = out['runs']
+    assert set(run) >= {'completed', 'route_completion', 'failures', 'infractions',
+                        'driving_score', 'trajectory'}
+    assert run['steps'] == 60 and run['status'] == 'time_limit'
+    # A point at the start, every 0.5 s (10 steps) and at the end (step 60 is one of them).
+    assert len(run['trajectory']) == 7
+    assert out['summary']['runs'] == 1
+    assert 'steps/s' in r.stderr
+    assert json.load(open(out_dir / 'evaluation.json')) == out
+    report = (out_dir / 'report.md').read_text()
+    assert 'run/best.e2e (ours)' in report and 'CNN-LSTM (paper)' in report
+    assert '| 1 | ClearNoon | time_limit |' in report
+    assert not [f for f in os.listdir(out_dir) if '.tmp' in f]
+    cv2 = pytest.importorskip('cv2')
+    plot = cv2.imread(str(out_dir / 'trajectories.png'))
+    assert plot is not None and plot.shape[0] > 100
+    cap = cv2.VideoCapture(str(out_dir / 'run1.mp4'))
+    frames = int(cap.get(cv2.CAP_PROP_FRAME_COUNT))
+    assert frames == out['video_frames'] > 10
+    ok, frame = cap.read()
+    # The camera (300 x 180 scaled to the map's height) to the right of the square-ish map.
+    assert ok and frame.shape[1] > 2 * frame.shape[0]
+    for _ in range(5):
+        ok, frame = cap.read()
+    assert ok and frame[:, -frame.shape[0]:].std() > 10  # a rendered camera view, not black
+
+
+def test_evaluate_cnn_lstm_checkpoint_in_python(tmp_path):
+    sys.path.insert(0, os.path.join(ROOT, 'python'))
+    from e2edrive.evaluate import evaluate
+    checkpoint = _checkpoint(tmp_path, 'cnn_lstm')
+    out = evaluate(agent=checkpoint, town='town2', runs=1, vehicles=0, time_limit_s=2,
+                   sequence_interval=2, brake_threshold=0.9, model_threads=1)
+    (run,) = out['runs']
+    assert run['steps'] == 40 and len(run['trajectory']) == 5
+    assert all(abs(x) < 1e4 and abs(y) < 1e4 for x, y in run['trajectory'])
+
+
+@pytest.mark.parametrize('kind, needle, code', [
+    ('missing', 'no such checkpoint file', 2),
+    ('folder', 'is a folder', 2),
+    ('garbage', 'not an e2edrive model checkpoint', 1),
+    ('truncated', 'truncated', 1),
+    ('small_images', '12x16x3', 1),
+])
+def test_evaluate_bad_checkpoint_one_line(tmp_path, kind, needle, code):
+    if kind == 'missing':
+        agent = tmp_path / 'run' / 'best.e2e'
+    elif kind == 'folder':
+        agent = tmp_path
+    elif kind == 'garbage':
+        agent = tmp_path / 'garbage.e2e'
+        agent.write_bytes(os.urandom(200))
+    elif kind == 'truncated':
+        good = _checkpoint(tmp_path)
+        agent = tmp_path / 'truncated.e2e'
+        agent.write_bytes(good.read_bytes()[:5000])
+    else:
+        spec = ('model small\nimage 12x16x3\ninput measurements 3\ninput hlc 4\ncrop top=2\n'
+                'normalise\nconv 4 3x3 stride=2 relu\nflatten\nconcat measurements hlc\n'
+                'dense 3\noutput steer throttle brake\n')
+        agent = _checkpoint(tmp_path, spec, 'small.e2e')
+    r = cli('evaluate', '--agent', str(agent), '--runs', '1', '--vehicles', '0',
+            '--time-limit', '1', '--json')
+    assert r.returncode == code, r.stderr
+    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    assert len(lines) == 1 and needle in lines[0], r.stderr
+    if code == 1:
+        assert str(agent) in lines[0] or 'small' in lines[0]
     assert r.stdout == ''
 
 

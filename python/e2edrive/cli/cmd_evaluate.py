@@ -1,11 +1,13 @@
-"""./e2e evaluate --agent autopilot --town TOWN --route default --runs N --vehicles V --json:
-closed-loop driving on a town's route, N runs cycling the paper's four weathers, with the paper's
-failure counts by severity and CARLA's driving score. Progress goes to stderr; with --json stdout
-holds only the JSON."""
+"""./e2e evaluate --agent autopilot|RUN/best.e2e --town TOWN --route default --runs N --vehicles V
+--json --out EVAL: closed-loop driving on a town's route, N runs cycling the paper's four weathers,
+with the paper's failure counts by severity and CARLA's driving score. A checkpoint drives from the
+centre camera (docs/EVALUATE.md). --out writes EVAL/evaluation.json, report.md, trajectories.png
+and run1.mp4. Progress goes to stderr; with --json stdout holds only the JSON."""
 import json
 import os
+import sys
+import time
 
-from ..atomic import write_text_atomic
 from ..evaluate import evaluate
 from ..world import PAPER_WEATHERS
 from .progress_bar import ProgressBar
@@ -16,7 +18,7 @@ def register(sub):
     p = sub.add_parser('evaluate', help='closed-loop benchmark of an agent on a route',
                        description=__doc__)
     p.add_argument('--agent', default='autopilot',
-                   help="'autopilot' (trained-model checkpoints: not available yet)")
+                   help="'autopilot' or a trained model's checkpoint (RUN/best.e2e)")
     p.add_argument('--town', default='town2', help='town1, town2, gen:<seed> or an .xodr path')
     p.add_argument('--route', default='default', choices=['default', 'random'],
                    help="the town's evaluation route, or a random route per run")
@@ -31,21 +33,35 @@ def register(sub):
                         'junction)')
     p.add_argument('--end-on-collision', action='store_true',
                    help='a collision ends the run (NoCrash)')
+    p.add_argument('--brake-threshold', type=float, default=0.4, metavar='B',
+                   help='a model brakes only when its predicted brake is above B (default 0.4)')
+    p.add_argument('--sequence-interval', type=int, default=3, metavar='K',
+                   help="steps between a sequence model's frames (default 3, as trained)")
+    p.add_argument('--model-threads', type=int, default=0, metavar='T',
+                   help="the model's threads (0: every core)")
     p.add_argument('--json', action='store_true', help='print JSON')
-    p.add_argument('--out', metavar='DIR', help='also write DIR/evaluation.json')
-    p.add_argument('--video', metavar='RUN.mp4', help='top-down video of the first run')
+    p.add_argument('--out', metavar='DIR',
+                   help='write DIR/evaluation.json, report.md, trajectories.png and run1.mp4')
+    p.add_argument('--video', metavar='RUN.mp4',
+                   help='video of the first run (top-down; a model: camera beside it)')
     p.add_argument('--video-scale', type=float, default=None, metavar='PX_PER_M',
                    help='pixels per metre of the video (default 2.5)')
     p.set_defaults(func=run)
 
 
 def _check_agent(agent):
+    """'autopilot' or a checkpoint file; a corrupt checkpoint is the engine's error (exit 1)."""
     if agent == 'autopilot':
         return
     if os.sep in agent or agent.endswith('.e2e') or os.path.exists(agent):
-        raise UsageError('--agent %s: driving a trained model checkpoint is not available yet; '
-                         'use --agent autopilot' % agent)
-    raise UsageError("--agent %r: unknown agent; the available one is 'autopilot'" % agent)
+        if os.path.isdir(agent):
+            raise UsageError('--agent %s: is a folder; give the checkpoint file (e.g. %s)'
+                             % (agent, os.path.join(agent, 'best.e2e')))
+        if not os.path.isfile(agent):
+            raise UsageError('--agent %s: no such checkpoint file' % agent)
+        return
+    raise UsageError("--agent %r: unknown agent; use 'autopilot' or a checkpoint path "
+                     "(RUN/best.e2e)" % agent)
 
 
 def _check(args):
@@ -58,6 +74,13 @@ def _check(args):
         raise UsageError('--time-limit must not be negative')
     if args.video and not args.video.lower().endswith('.mp4'):
         raise UsageError('--video must name an .mp4 file, got %r' % args.video)
+    if args.sequence_interval < 1:
+        raise UsageError('--sequence-interval must be at least 1, got %d' % args.sequence_interval)
+    if args.model_threads < 0:
+        raise UsageError('--model-threads must be 0 (every core) or more, got %d'
+                         % args.model_threads)
+    if args.out and os.path.exists(args.out) and not os.path.isdir(args.out):
+        raise UsageError('--out %s: exists and is not a folder' % args.out)
 
 
 def _print_table(result):
@@ -80,15 +103,22 @@ def _print_table(result):
 def run(args):
     _check(args)
     bar = ProgressBar('evaluate %s on %s' % (args.agent, args.town))
+    start = time.monotonic()
     try:
         result = evaluate(agent=args.agent, town=args.town, route=args.route, runs=args.runs,
                           vehicles=args.vehicles, seed=args.seed, weathers=args.weathers,
                           time_limit_s=args.time_limit, end_on_collision=args.end_on_collision,
-                          video=args.video, video_pixels_per_m=args.video_scale, progress=bar)
+                          video=args.video, video_pixels_per_m=args.video_scale, progress=bar,
+                          brake_threshold=args.brake_threshold,
+                          sequence_interval=args.sequence_interval,
+                          model_threads=args.model_threads, out=args.out)
     finally:
         bar.finish()
-    if args.out:
-        write_text_atomic(os.path.join(args.out, 'evaluation.json'), json.dumps(result, indent=1))
+    wall = time.monotonic() - start
+    steps = sum(r['steps'] for r in result['runs'])
+    # Wall time includes loading the town, the model and the renderer.
+    print('%d steps in %.1f s: %.1f steps/s (real time is 20)' % (steps, wall, steps / wall),
+          file=sys.stderr)
     if args.json:
         print(json.dumps(result))
     else:
