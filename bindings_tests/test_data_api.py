@@ -27,7 +27,7 @@ def test_defaults_are_the_documented_ones():
     assert p.side_steer_shift == 0.1 and p.sequence_length == 5 and p.sequence_interval == 3
     assert p.train_share == 0.7 and p.augment == 1 and p.include_noisy == 0
     d = _defaults(_capi.DatasetParams, 'e2e_dataset_default_params')
-    assert d.split == b'train' and d.batch_size == 32 and d.prefetch == 2
+    assert d.split == b'train' and d.batch_size == 32 and d.prefetch == 2 and d.skip_bad == 0
 
 
 def test_newer_struct_is_an_abi_mismatch_and_nulls_are_invalid(tmp_path):

@@ -221,3 +221,50 @@ def test_ctrl_c_cancels_cleanly(tmp_path):
         assert not d.startswith('.tmp-')
         if os.path.isdir(os.path.join(rec, d)):
             assert os.path.exists(os.path.join(rec, d, 'meta.json'))
+
+
+def _train_lines(set_dir):
+    with open(os.path.join(set_dir, 'samples.csv')) as f:
+        return [row for row in csv.DictReader(f) if row['split'] == 'train']
+
+
+def test_reader_skip_bad_leaves_out_images_that_went_bad_after_prepare(recording, tmp_path):
+    import shutil
+    rec, set_dir = str(tmp_path / 'rec'), str(tmp_path / 'set')
+    shutil.copytree(recording, rec)
+    prepare(rec, set_dir)
+    lines = _train_lines(set_dir)
+
+    def image(row):
+        return os.path.join(rec, row['episode'], 'images',
+                            '%06d_%s.png' % (int(row['frames']), row['camera']))
+    gone, cut = image(lines[0]), next(image(r) for r in lines if image(r) != image(lines[0]))
+    os.remove(gone)
+    with open(cut, 'r+b') as f:
+        f.truncate(os.path.getsize(cut) // 2)
+    bad = sum(1 for r in lines if image(r) in (gone, cut))
+    with pytest.raises(E2EError) as e:
+        with Dataset(set_dir, batch_size=len(lines)) as ds:
+            ds.next()
+    assert gone in str(e.value) or cut in str(e.value)
+    with Dataset(set_dir, batch_size=64, skip_bad=True) as ds:
+        assert len(ds) == len(lines) and ds.skipped == 0 and ds.skipped_at_open == 0
+        served = 0
+        while True:
+            images, _, _, targets, epoch = ds.next()
+            if epoch:
+                break
+            assert 0 < images.shape[0] == targets.shape[0] <= 64
+            served += images.shape[0]
+        assert served == len(lines) - bad and ds.skipped == bad
+
+
+def test_a_set_moved_with_its_recording_still_loads(recording, tmp_path):
+    import shutil
+    shutil.copytree(recording, str(tmp_path / 'a' / 'rec'))
+    r = cli('prepare', str(tmp_path / 'a' / 'rec'), '--out', str(tmp_path / 'a' / 'set'), '--json')
+    assert r.returncode == 0, r.stderr
+    assert json.load(open(str(tmp_path / 'a' / 'set' / 'set.json')))['source'] == '../rec'
+    os.rename(str(tmp_path / 'a'), str(tmp_path / 'b'))
+    with Dataset(str(tmp_path / 'b' / 'set'), batch_size=4) as ds:
+        assert ds.next()[0].shape == (4, 1, 180, 300, 3)
