@@ -332,9 +332,9 @@ TEST(EvalApi, OneShortRunAndItsErrors) {
   EXPECT_EQ(e2e_eval_destroy(eval), E2E_OK);
   EXPECT_EQ(e2e_eval_destroy(nullptr), E2E_OK);
 
-  p.agent = "runs/best.e2e";
-  EXPECT_EQ(e2e_eval_run(&p, &eval), E2E_ERR_INVALID_ARG);
-  EXPECT_TRUE(contains(e2e_last_error(), "'autopilot'")) << e2e_last_error();
+  p.agent = "runs/best.e2e";  // a checkpoint path that is not there (eval_api_test.cpp: more)
+  EXPECT_EQ(e2e_eval_run(&p, &eval), E2E_ERR_IO);
+  EXPECT_TRUE(contains(e2e_last_error(), "runs/best.e2e")) << e2e_last_error();
   p.agent = "autopilot";
   p.weathers = "ClearNoon,Foggy";
   EXPECT_EQ(e2e_eval_run(&p, &eval), E2E_ERR_INVALID_ARG);

@@ -1,0 +1,123 @@
+// The evaluation part of the C ABI as a C program uses it: defaults of the driver fields,
+// trajectories with the size-query convention, the trajectory plot, and checkpoint agents (one
+// that drives, and bad paths with their status and message).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "e2e/e2e.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string last_error() {
+  return e2e_last_error();
+}
+
+e2e_eval_params_t short_run(const char* agent) {
+  e2e_eval_params_t p;
+  EXPECT_EQ(e2e_eval_default_params(&p), E2E_OK);
+  p.agent = agent;
+  p.runs = 1;
+  p.vehicles = 0;
+  p.time_limit_s = 1.0;
+  p.model_threads = 1;
+  return p;
+}
+
+fs::path temp_dir() {
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("e2e_capi_eval_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(EvalApi, DriverDefaultsAreThePapers) {
+  e2e_eval_params_t p;
+  ASSERT_EQ(e2e_eval_default_params(&p), E2E_OK);
+  EXPECT_EQ(p.brake_threshold, 0.4);
+  EXPECT_EQ(p.sequence_interval, 3);
+  EXPECT_EQ(p.model_threads, 0);
+}
+
+TEST(EvalApi, TrajectorySizeQueryAndPlot) {
+  const e2e_eval_params_t p = short_run("autopilot");
+  e2e_eval_t* eval = nullptr;
+  ASSERT_EQ(e2e_eval_run(&p, &eval), E2E_OK) << last_error();
+  size_t needed = 0;
+  ASSERT_EQ(e2e_eval_get_trajectory(eval, 0, nullptr, 0, &needed), E2E_OK);
+  EXPECT_EQ(needed, 2u * 3u);  // the start, steps 10 and 20 (the end)
+  std::vector<float> xy(needed - 1);
+  EXPECT_EQ(e2e_eval_get_trajectory(eval, 0, xy.data(), xy.size(), &needed),
+            E2E_ERR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(needed, 6u);
+  xy.resize(needed);
+  ASSERT_EQ(e2e_eval_get_trajectory(eval, 0, xy.data(), xy.size(), &needed), E2E_OK);
+  EXPECT_NE(xy[0], 0.0f);
+  EXPECT_EQ(e2e_eval_get_trajectory(eval, 1, nullptr, 0, &needed), E2E_ERR_INVALID_ARG);
+  EXPECT_EQ(e2e_eval_get_trajectory(eval, 0, nullptr, 0, nullptr), E2E_ERR_INVALID_ARG);
+
+  const fs::path dir = temp_dir();
+  const std::string png = (dir / "trajectories.png").string();
+  ASSERT_EQ(e2e_eval_draw_trajectories(eval, png.c_str(), 0), E2E_OK) << last_error();
+  EXPECT_GT(fs::file_size(png), 1000u);
+  EXPECT_EQ(e2e_eval_draw_trajectories(eval, png.c_str(), 50), E2E_ERR_INVALID_ARG);
+  EXPECT_EQ(e2e_eval_draw_trajectories(eval, "/nonexistent/dir/t.png", 2), E2E_ERR_IO);
+  EXPECT_NE(last_error().find("/nonexistent/dir/t.png"), std::string::npos) << last_error();
+  EXPECT_EQ(e2e_eval_draw_trajectories(eval, nullptr, 2), E2E_ERR_INVALID_ARG);
+  EXPECT_EQ(e2e_eval_destroy(eval), E2E_OK);
+  fs::remove_all(dir);
+}
+
+TEST(EvalApi, CheckpointAgentDrivesAndBadPathsAreNamed) {
+  const fs::path dir = temp_dir();
+  const std::string checkpoint = (dir / "best.e2e").string();
+  e2e_model_params_t mp;
+  ASSERT_EQ(e2e_model_default_params(&mp), E2E_OK);
+  mp.threads = 1;
+  e2e_model_t* model = nullptr;
+  ASSERT_EQ(e2e_model_create("cnn", &mp, &model), E2E_OK) << last_error();
+  ASSERT_EQ(e2e_model_save(model, checkpoint.c_str()), E2E_OK) << last_error();
+  e2e_model_destroy(model);
+
+  e2e_eval_params_t p = short_run(checkpoint.c_str());
+  const std::string video = (dir / "run1.mp4").string();
+  p.video_path = video.c_str();
+  p.video_pixels_per_m = 1.0;
+  e2e_eval_t* eval = nullptr;
+  ASSERT_EQ(e2e_eval_run(&p, &eval), E2E_OK) << last_error();
+  e2e_eval_summary_t s;
+  s.struct_size = sizeof s;
+  ASSERT_EQ(e2e_eval_get_summary(eval, &s), E2E_OK);
+  EXPECT_EQ(s.runs, 1);
+  EXPECT_EQ(s.video_frames, 6);  // the start and every 4th of 20 steps
+  e2e_eval_destroy(eval);
+
+  const std::string missing = (dir / "missing.e2e").string();
+  p.agent = missing.c_str();
+  EXPECT_EQ(e2e_eval_run(&p, &eval), E2E_ERR_IO);
+  EXPECT_NE(last_error().find(missing), std::string::npos) << last_error();
+  const std::string garbage = (dir / "garbage.e2e").string();
+  std::ofstream(garbage) << "garbage";
+  p.agent = garbage.c_str();
+  EXPECT_EQ(e2e_eval_run(&p, &eval), E2E_ERR_FORMAT);
+  EXPECT_NE(last_error().find(garbage), std::string::npos) << last_error();
+  p.agent = checkpoint.c_str();
+  p.sequence_interval = 0;
+  EXPECT_EQ(e2e_eval_run(&p, &eval), E2E_ERR_INVALID_ARG);
+  p.sequence_interval = 3;
+  p.model_threads = -1;
+  EXPECT_EQ(e2e_eval_run(&p, &eval), E2E_ERR_INVALID_ARG);
+  EXPECT_EQ(eval, nullptr);
+  fs::remove_all(dir);
+}
+
+}  // namespace
