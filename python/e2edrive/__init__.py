@@ -4,11 +4,12 @@ The engine lives in libe2edrive.so; this package is a thin ctypes layer over its
 from ._lib import load as _load
 from .errors import E2EError
 
-__all__ = ['E2EError', 'version', 'World', 'Env', 'VecEnv', 'Model', 'Map']
+__all__ = ['E2EError', 'version', 'World', 'Env', 'VecEnv', 'Model', 'Map', 'train', 'test_loss']
 
 # Imported on first use: Env and VecEnv need numpy, `import e2edrive` alone does not.
 _LAZY = {'World': ('.world', 'World'), 'Env': ('.env', 'Env'), 'VecEnv': ('.vec_env', 'VecEnv'),
-         'Model': ('.model', 'Model'), 'Map': ('.map', 'Map')}
+         'Model': ('.model', 'Model'), 'Map': ('.map', 'Map'),
+         'train': ('.train', 'train'), 'test_loss': ('.train', 'test_loss')}
 
 
 def __getattr__(name):
