@@ -35,7 +35,8 @@ def register(sub):
     p.add_argument('--route-length', type=float, default=0.0, metavar='M',
                    help='random route length in metres (0: fitted to --episode-frames)')
     p.add_argument('--png-compression', type=int, default=1, metavar='L',
-                   help='zlib level 0..9 (default 1: fast)')
+                   help='1 (default): the built-in encoder, fastest; 0, 2..9: libpng at that '
+                   'zlib level')
     p.add_argument('--out', required=True, metavar='DIR')
     p.add_argument('--json', action='store_true', help='print the result as JSON')
     p.set_defaults(func=run)
