@@ -1,6 +1,7 @@
 #include "core/train/history_csv.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 
 #include "core/base/error.hpp"
@@ -39,6 +40,14 @@ void append_field(std::string& line, std::string_view prefix, std::string_view t
   line += text;
 }
 
+// A loss as the shortest text that reads back exactly; a diverged one as nan or inf, which
+// from_chars reads back too (JSON's null would not).
+std::string loss_field(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return data::json_number(v);
+}
+
 }  // namespace
 
 std::string history_header(const std::vector<std::string>& outputs) {
@@ -54,10 +63,10 @@ std::string history_csv(const std::vector<std::string>& outputs,
   std::string text = history_header(outputs) + "\n";
   for (const EpochRow& r : rows) {
     text += std::to_string(r.epoch);
-    append_field(text, "", data::json_number(r.train_loss));
-    for (double v : r.train_per_output) append_field(text, "", data::json_number(v));
-    append_field(text, "", data::json_number(r.val_loss));
-    for (double v : r.val_per_output) append_field(text, "", data::json_number(v));
+    append_field(text, "", loss_field(r.train_loss));
+    for (double v : r.train_per_output) append_field(text, "", loss_field(v));
+    append_field(text, "", loss_field(r.val_loss));
+    for (double v : r.val_per_output) append_field(text, "", loss_field(v));
     char tail[64];
     std::snprintf(tail, sizeof tail, ",%.3f,%d\n", r.seconds, r.best ? 1 : 0);
     text += tail;

@@ -1,5 +1,7 @@
 #include "core/train/run_state.hpp"
 
+#include <limits>
+
 #include "core/base/error.hpp"
 #include "core/data/json_text.hpp"
 
@@ -63,7 +65,10 @@ RunState parse_run_state(std::string_view text, const std::string& source) {
   s.epochs_done = static_cast<int>(j.at("epochs_done", source).as_int(source));
   s.best_epoch = static_cast<int>(j.at("best_epoch", source).as_int(source));
   const data::JsonValue& best = j.at("best_val_loss", source);
-  s.best_val_loss = best.kind == data::JsonValue::Kind::kNull ? 0.0 : best.as_double(source);
+  // null: not finite (a diverged first epoch); any finite loss is better.
+  s.best_val_loss = best.kind == data::JsonValue::Kind::kNull
+                        ? std::numeric_limits<double>::quiet_NaN()
+                        : best.as_double(source);
   s.finished = j.at("finished", source).boolean;
   s.stopped_early = j.at("stopped_early", source).boolean;
   s.train_items = j.at("train_items", source).as_int(source);

@@ -175,7 +175,11 @@ void Run::open_or_resume() {
     state_.identity = identity;
     state_.model_name = spec.name;
     state_.outputs = output_names(*model_);
-    fs::create_directories(layout_.epochs_dir());
+    std::error_code ec;
+    fs::create_directories(layout_.epochs_dir(), ec);
+    if (ec)
+      fail(ErrorCode::kIo,
+           layout_.epochs_dir() + ": cannot create the run folder: " + ec.message());
     write_file_atomic(layout_.history(), history_csv(state_.outputs, {}));
   }
   state_.train_items = train_items;
@@ -189,8 +193,14 @@ void Run::open_or_resume() {
 // last.e2e, best.e2e or history row behind it. The model continues from the committed epoch.
 void Run::restore_committed() {
   const int done = state_.epochs_done;
-  for (int e = done + 1; fs::exists(layout_.epoch_checkpoint(e)); ++e)
-    fs::remove(layout_.epoch_checkpoint(e));
+  for (int e = done + 1; fs::exists(layout_.epoch_checkpoint(e)); ++e) {
+    std::error_code ec;
+    if (!fs::remove(layout_.epoch_checkpoint(e), ec) || ec)
+      fail(ErrorCode::kIo, layout_.epoch_checkpoint(e) +
+                               ": cannot remove the uncommitted "
+                               "checkpoint: " +
+                               ec.message());
+  }
   write_file_atomic(layout_.history(), history_csv(state_.outputs, history_));
   if (done == 0) return;
   const std::string last = read_file(layout_.epoch_checkpoint(done));
@@ -251,7 +261,11 @@ OutputLosses Run::validate(int epoch) {
 // Writes the epoch in an order that keeps RUN/ resumable at every instant: the checkpoints and
 // the history first, train.json (the commit point) last.
 void Run::commit(int epoch, const OutputLosses& train, const OutputLosses& val, double seconds) {
-  const bool best = state_.best_epoch == 0 || val.total() < state_.best_val_loss;
+  // A loss that is not finite (a diverged model) never beats a finite one.
+  const double v = val.total();
+  const bool best =
+      state_.best_epoch == 0 ||
+      (std::isfinite(v) && !(std::isfinite(state_.best_val_loss) && v >= state_.best_val_loss));
   const std::string bytes = nn::encode_checkpoint(*model_);
   write_file_atomic(layout_.epoch_checkpoint(epoch), bytes);
   write_file_atomic(layout_.last(), bytes);

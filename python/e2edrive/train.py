@@ -118,15 +118,14 @@ def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
     r = _capi.TrainResult()
     r.struct_size = C.sizeof(r)
     callback = _TrainCallback(progress, os.fspath(out), on_epoch)
-    try:
-        with callback:
-            p.progress = callback.callback
-            status = lib.e2e_train_run(C.byref(p), C.byref(r))
-            if callback.error is not None:
-                raise callback.error
-            check(status)
-    finally:
-        plot_history(out)  # the curves of what was committed, also after a cancel
+    with callback:  # loss.png is redrawn after each committed epoch, so a cancel leaves it current
+        p.progress = callback.callback
+        status = lib.e2e_train_run(C.byref(p), C.byref(r))
+        if callback.error is not None:
+            raise callback.error
+        check(status)
+    if not os.path.exists(os.path.join(os.fspath(out), 'loss.png')):
+        plot_history(out)  # a finished run resumed after its picture was removed
     return {'epochs_completed': r.epochs_completed, 'epochs_run': r.epochs_run,
             'best_epoch': r.best_epoch, 'best_val_loss': r.best_val_loss,
             'stopped_early': bool(r.stopped_early), 'finished': bool(r.finished),

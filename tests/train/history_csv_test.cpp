@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "core/base/error.hpp"
 #include "core/train/run_state.hpp"
 
@@ -29,6 +32,21 @@ TEST(HistoryCsv, RowsReadBackToTheSameText) {
   EXPECT_EQ(back[0].val_per_output, r.val_per_output);
   EXPECT_TRUE(back[0].best);
   EXPECT_FALSE(back[1].best);
+  EXPECT_EQ(history_csv(kOutputs, back), text);
+}
+
+TEST(HistoryCsv, DivergedLossesReadBack) {
+  EpochRow r;
+  r.epoch = 1;
+  r.train_loss = std::numeric_limits<double>::infinity();
+  r.train_per_output = {std::numeric_limits<double>::quiet_NaN(), 1, 2};
+  r.val_loss = std::numeric_limits<double>::quiet_NaN();
+  r.val_per_output = {1, 2, 3};
+  const std::string text = history_csv(kOutputs, {r});
+  const std::vector<EpochRow> back = parse_history(text, "h.csv", kOutputs);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_TRUE(std::isinf(back[0].train_loss));
+  EXPECT_TRUE(std::isnan(back[0].val_loss));
   EXPECT_EQ(history_csv(kOutputs, back), text);
 }
 

@@ -289,6 +289,9 @@ TEST(Trainer, BadSettingsAndMissingSets) {
   c = tiny_config(fresh_dir("run"));
   c.set_dir = fresh_dir("empty");
   expect_error(c, ErrorCode::kIo, "set.json");
+  c = tiny_config(fresh_dir("run") + "/a_file");
+  write_file_atomic(c.out_dir, "not a folder");
+  expect_error(c, ErrorCode::kIo, "cannot create the run folder");
 }
 
 TEST(Trainer, CorruptTrainJsonIsAnErrorNamingIt) {
