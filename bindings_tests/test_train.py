@@ -134,8 +134,11 @@ def test_sequence_models_train_on_sequences(tiny, tmp_path):
 def test_cancel_mid_epoch_then_resume_equals_an_uninterrupted_run(tiny, tmp_path):
     whole, cut = str(tmp_path / 'whole'), str(tmp_path / 'cut')
     fit(tiny, whole, epochs=2)
-    with pytest.raises(E2EError) as err:
-        fit(tiny, cut, epochs=2, progress=lambda done, total, msg: done == 6)  # epoch 2, batch 2
+    with open(os.path.join(tiny['set'], 'set.json')) as f:
+        val_batches = min(4, -(-json.load(f)['summary']['val_samples'] // 16))
+    per_epoch = 4 + val_batches  # progress counts training and validation batches
+    with pytest.raises(E2EError) as err:  # cancelled at epoch 2, batch 2
+        fit(tiny, cut, epochs=2, progress=lambda done, total, msg: done == per_epoch + 2)
     assert err.value.status_name == 'E2E_ERR_BAD_STATE' and 'cancelled' in str(err.value)
     assert len(read_history(cut)) == 1
     r = fit(tiny, cut, epochs=2, resume=True)

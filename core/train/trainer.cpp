@@ -121,7 +121,14 @@ class Run {
   std::vector<EpochRow> history_;
   bool resumed_ = false;
   int epochs_run_ = 0;
-  std::int64_t batches_per_epoch_ = 0, batches_done_ = 0, items_trained_ = 0;
+  // Progress in batches, training and validation: per epoch, done (of the run) and done when
+  // this call began (for the rate and the ETA).
+  std::int64_t train_batches_ = 0, val_batches_ = 0;
+  std::int64_t batches_done_ = 0, batches_at_start_ = 0, items_trained_ = 0;
+  std::uint64_t total_batches() const {
+    return static_cast<std::uint64_t>(train_batches_ + val_batches_) * c_.epochs;
+  }
+  void batch_done(const std::string& what);
 };
 
 void Run::report(const std::string& stage, std::uint64_t done, std::uint64_t total,
@@ -185,8 +192,9 @@ void Run::open_or_resume() {
   state_.train_items = train_items;
   state_.val_items = val_items;
   state_.threads = model_->threads();
-  batches_per_epoch_ = pass_batches(train_items, c_.batch_size, c_.max_batches);
-  batches_done_ = batches_per_epoch_ * state_.epochs_done;
+  train_batches_ = pass_batches(train_items, c_.batch_size, c_.max_batches);
+  val_batches_ = pass_batches(val_items, c_.batch_size, c_.max_batches);
+  batches_done_ = batches_at_start_ = (train_batches_ + val_batches_) * state_.epochs_done;
 }
 
 // Makes RUN/ exactly what train.json committed: a kill may have left the next epoch's checkpoint,
@@ -222,25 +230,28 @@ void Run::train_epoch(int epoch, OutputLosses& losses) {
   data::BatchReader reader(set_, ro);
   data::Batch batch;
   std::vector<float> features;
-  const std::uint64_t total = static_cast<std::uint64_t>(batches_per_epoch_) * c_.epochs;
-  const std::int64_t first_done = batches_per_epoch_ * (state_.epochs_done - epochs_run_);
-  for (std::int64_t b = 0; b < batches_per_epoch_; ++b) {
+  for (std::int64_t b = 0; b < train_batches_; ++b) {
     reader.next(batch);
     model_->train_step(model_batch(batch, reader.steps(), features), batch.targets.data(),
                        batch.targets.size());
     losses.add(model_->last_outputs(), batch.targets.data(), batch.count);
-    ++batches_done_;
     items_trained_ += batch.count;
-    const double elapsed = seconds_since(start_);
-    const double rate = elapsed > 0 ? items_trained_ / elapsed : 0.0;
-    const double per_batch = elapsed / static_cast<double>(batches_done_ - first_done);
-    const double eta = per_batch * static_cast<double>(total - batches_done_);
-    report("train", batches_done_, total,
-           "epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " batch " +
-               std::to_string(b + 1) + "/" + std::to_string(batches_per_epoch_) + " loss " +
-               loss_text(losses.total()) + " | " + std::to_string(std::lround(rate)) +
-               " items/s ETA " + duration_text(eta));
+    batch_done("epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " batch " +
+               std::to_string(b + 1) + "/" + std::to_string(train_batches_) + " loss " +
+               loss_text(losses.total()));
   }
+}
+
+// Counts a batch and reports it with the training rate and the ETA of the run.
+void Run::batch_done(const std::string& what) {
+  ++batches_done_;
+  const double elapsed = seconds_since(start_);
+  const double rate = elapsed > 0 ? static_cast<double>(items_trained_) / elapsed : 0.0;
+  const double per_batch = elapsed / static_cast<double>(batches_done_ - batches_at_start_);
+  const double eta =
+      per_batch * static_cast<double>(total_batches() - static_cast<std::uint64_t>(batches_done_));
+  report("train", static_cast<std::uint64_t>(batches_done_), total_batches(),
+         what + " | " + std::to_string(std::lround(rate)) + " items/s ETA " + duration_text(eta));
 }
 
 OutputLosses Run::validate(int epoch) {
@@ -249,10 +260,8 @@ OutputLosses Run::validate(int epoch) {
   vo.batch_size = c_.batch_size;
   vo.reader_threads = c_.reader_threads;
   vo.max_batches = c_.max_batches;
-  const std::uint64_t total = static_cast<std::uint64_t>(batches_per_epoch_) * c_.epochs;
   return evaluate_split(*model_, set_, vo, [&](std::int64_t done, std::int64_t batches) {
-    report("train", batches_done_, total,
-           "epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " validating " +
+    batch_done("epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " validating " +
                std::to_string(done) + "/" + std::to_string(batches));
     return true;
   });

@@ -105,8 +105,10 @@ TEST(Trainer, WritesTheRunFolder) {
   EXPECT_EQ(j.at("train_items", run).as_int(run), r.train_items);
   EXPECT_EQ(j.at("identity", run).at("batch", run).as_string(run), "16");
 
-  // Batches reported in order over the whole run, then one report per committed epoch.
-  const std::uint64_t per_epoch = static_cast<std::uint64_t>((r.train_items + 15) / 16);
+  // Batches (training and validation) reported in order over the whole run, and one report per
+  // committed epoch.
+  const std::uint64_t per_epoch =
+      static_cast<std::uint64_t>((r.train_items + 15) / 16 + (r.val_items + 15) / 16);
   std::uint64_t last_done = 0;
   int epoch_reports = 0;
   for (const Progress& p : reports) {
@@ -138,8 +140,9 @@ TEST(Trainer, ResumeAfterCancelGivesTheBytesOfAnUninterruptedRun) {
   const std::string whole = fresh_dir("whole"), cut = fresh_dir("cut");
   const TrainResult w = train_model(tiny_config(whole));
   ASSERT_EQ(w.epochs_completed, 3);
-  const std::uint64_t per_epoch = static_cast<std::uint64_t>((w.train_items + 15) / 16);
-  // Cancelled in the middle of epoch 2.
+  const std::uint64_t per_epoch =
+      static_cast<std::uint64_t>((w.train_items + 15) / 16 + (w.val_items + 15) / 16);
+  // Cancelled in the middle of epoch 2's training.
   try {
     train_model(tiny_config(cut), [&](const Progress& p) {
       return !(p.stage == "train" && p.done == per_epoch + 2);
