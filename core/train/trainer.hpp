@@ -44,12 +44,12 @@ struct TrainResult {
   std::vector<std::string> outputs;
 };
 
-// Progress: stage "train" after every batch (done/total in training batches of the whole run,
-// the message with the epoch, the running loss, the rate and the ETA), and stage "train_epoch"
-// once an epoch is committed (done/total in epochs, the message its summary). Returning false
-// cancels with Error(kBadState, "cancelled"); RUN/ then holds the last committed epoch.
-// Errors: Error(kInvalidArg) for bad settings, a model that does not fit the set, a RUN/ that
-// already holds a run (without resume) or one made with other settings (naming the first
+// Progress: stage "train" after every batch (done/total in training and validation batches of
+// the whole run, the message with the epoch, the running loss, the rate and the ETA), and stage
+// "train_epoch" once an epoch is committed (done/total in epochs, the message its summary).
+// Returning false cancels with Error(kBadState, "cancelled"); RUN/ then holds the last committed
+// epoch. Errors: Error(kInvalidArg) for bad settings, a model that does not fit the set, a RUN/
+// that already holds a run (without resume) or one made with other settings (naming the first
 // difference); the set's and checkpoints' own errors otherwise.
 TrainResult train_model(const TrainConfig& config, const ProgressFn& progress = {});
 

@@ -39,7 +39,7 @@ typedef struct e2e_train_params {
   double clip_norm;         /* global L2 gradient clipping; 0 (default): off */
   int64_t max_batches;      /* per epoch and split, for quick runs; 0 (default): all */
   e2e_progress_fn progress; /* optional; stage "train" per batch (done/total in training
-                               batches of the run), "train_epoch" per committed epoch
+                               and validation batches of the run), "train_epoch" per committed epoch
                                (done/total in epochs, the message its summary) */
   void* progress_user;
 } e2e_train_params_t;
