@@ -58,12 +58,16 @@ void expect_split_equals_predict(const std::string& spec, int threads) {
   }
 }
 
-TEST(StepFeatures, SplitEqualsPredictForEveryModel) {
+TEST(StepFeatures, SplitEqualsPredict) {
   for (int threads : {1, 2}) {
     expect_split_equals_predict(testing::kTinyCnn, threads);
     expect_split_equals_predict(testing::kTinyLstm, threads);
-    expect_split_equals_predict("cnn_lstm", threads);
   }
+}
+
+// The paper's CNN-LSTM at full size (180 x 300 images; skipped under the sanitizers).
+TEST(StepFeatures, SlowSplitEqualsPredictForThePapersCnnLstm) {
+  for (int threads : {1, 2}) expect_split_equals_predict("cnn_lstm", threads);
 }
 
 TEST(StepFeatures, FeatureSizeIsTheOutputOfTheLayersBeforeTheLstm) {
@@ -92,7 +96,7 @@ TEST(StepFeatures, FollowsTrainedWeights) {
 }
 
 TEST(StepFeatures, AllocateNothingOnceWarm) {
-  for (const std::string& spec : {std::string("cnn_lstm"), testing::kTinyCnn}) {
+  for (const std::string& spec : {testing::kTinyLstm, testing::kTinyCnn}) {
     Model m(resolve_model_spec(spec), options(2));
     const Inputs in = make_inputs(m, 1, 3);
     split_predict(m, in, 0);  // lays out the arena
