@@ -33,6 +33,7 @@ std::string encode_run_state(const RunState& s) {
   data::JsonObject o;
   o.add("format", kFormatVersion)
       .add_raw("identity", identity.str())
+      .add("set_dir", s.set_dir)
       .add("model_name", s.model_name)
       .add_raw("outputs", outputs)
       .add("epochs", s.epochs)
@@ -58,6 +59,7 @@ RunState parse_run_state(std::string_view text, const std::string& source) {
                                  std::to_string(kFormatVersion) + ")");
   RunState s;
   for (const auto& [k, v] : j.at("identity", source).members) s.identity[k] = v.as_string(source);
+  s.set_dir = j.at("set_dir", source).as_string(source);
   s.model_name = j.at("model_name", source).as_string(source);
   for (const data::JsonValue& v : j.at("outputs", source).items)
     s.outputs.push_back(v.as_string(source));

@@ -11,8 +11,9 @@
 namespace e2e::train {
 
 struct RunState {
-  // Setting name -> its value as text (set, set_index, model, batch, seed, learning_rate, ...).
+  // Setting name -> its value as text (set_index, model, batch, seed, learning_rate, ...).
   std::map<std::string, std::string> identity;
+  std::string set_dir;  // where the set was at the last call (for people; not identity)
   std::string model_name;
   std::vector<std::string> outputs;
   int epochs = 0;       // planned

@@ -55,18 +55,17 @@ std::string number_text(double v) {
   return buf;
 }
 
-// The settings that decide a run's result; a resume must match them all. The thread counts are
-// left out (they change only rounding) and so is the epoch count (a finished run can be
-// extended).
+// The settings that decide a run's result; a resume must match them all. The set is known by
+// the checksum of the index the model reads, not by its path, so a set moved with its recording
+// still resumes. The thread counts are left out (they change only rounding) and so is the epoch
+// count (a finished run can be extended).
 std::map<std::string, std::string> run_identity(const TrainConfig& c, const nn::Model& model,
                                                 const data::TrainingSet& set) {
-  const std::string index =
-      set.dir + "/" +
-      std::string(model.spec().sequence > 1 ? data::kSequencesFile : data::kSamplesFile);
+  const std::string_view file =
+      model.spec().sequence > 1 ? data::kSequencesFile : data::kSamplesFile;
   char crc[16];
-  std::snprintf(crc, sizeof crc, "%08x", nn::crc32(read_file(index)));
-  return {{"set", fs::absolute(c.set_dir).lexically_normal().string()},
-          {"set_index_crc32", crc},
+  std::snprintf(crc, sizeof crc, "%08x", nn::crc32(read_file(set.dir + "/" + std::string(file))));
+  return {{"set_index", std::string(file) + " crc32 " + crc},
           {"model", nn::format_model_spec(model.spec())},
           {"batch", std::to_string(c.batch_size)},
           {"seed", std::to_string(c.seed)},
@@ -189,6 +188,7 @@ void Run::open_or_resume() {
            layout_.epochs_dir() + ": cannot create the run folder: " + ec.message());
     write_file_atomic(layout_.history(), history_csv(state_.outputs, {}));
   }
+  state_.set_dir = fs::absolute(c_.set_dir).lexically_normal().string();
   state_.train_items = train_items;
   state_.val_items = val_items;
   state_.threads = model_->threads();

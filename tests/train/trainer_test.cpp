@@ -178,6 +178,18 @@ TEST(Trainer, ResumeAfterCancelGivesTheBytesOfAnUninterruptedRun) {
   expect_same_runs(whole, cut, 3);
 }
 
+TEST(Trainer, AnotherSeedGivesOtherWeights) {
+  const std::string a = fresh_dir("a"), b = fresh_dir("b");
+  TrainConfig c = tiny_config(a);
+  c.epochs = 1;
+  c.max_batches = 2;
+  train_model(c);
+  c.out_dir = b;
+  c.seed = 8;
+  train_model(c);
+  EXPECT_FALSE(bytes_of(a + "/last.e2e") == bytes_of(b + "/last.e2e"));
+}
+
 TEST(Trainer, ResumeAfterAnEpochCommitAndExtendingTheEpochs) {
   const std::string whole = fresh_dir("whole"), cut = fresh_dir("cut");
   train_model(tiny_config(whole, kSetLstm));
@@ -191,6 +203,22 @@ TEST(Trainer, ResumeAfterAnEpochCommitAndExtendingTheEpochs) {
   EXPECT_EQ(r.epochs_run, 1);
   EXPECT_TRUE(r.finished);
   expect_same_runs(whole, cut, 3);
+}
+
+TEST(Trainer, ASetMovedWithItsRecordingStillResumes) {
+  const std::string run = fresh_dir("run"), moved = fresh_dir("moved");
+  TrainConfig c = tiny_config(run);
+  c.epochs = 1;
+  c.max_batches = 1;
+  train_model(c);
+  const fs::path root = fs::path(tiny_set()).parent_path();
+  fs::copy(root, moved, fs::copy_options::recursive);
+  c.set_dir = moved + "/set";
+  c.epochs = 2;
+  c.resume = true;
+  const TrainResult r = train_model(c);
+  EXPECT_EQ(r.epochs_run, 1);
+  EXPECT_EQ(train_json(run).at("set_dir", run).as_string(run), c.set_dir);
 }
 
 TEST(Trainer, TrainsSequenceModelsOnSequences) {
