@@ -45,7 +45,9 @@ struct BatchReaderOptions {
 struct Batch {
   int count = 0;
   int epoch = 0;
-  int skipped = 0;  // items drawn into this batch and left out as bad (skip_bad)
+  // Items drawn into this batch and left out as bad (skip_bad). A draw in which every item was
+  // bad is not handed out at all; skipped_items() counts those too.
+  int skipped = 0;
   std::vector<std::uint8_t> images;
   std::vector<float> measurements;
   std::vector<std::int32_t> hlc;
