@@ -35,12 +35,13 @@ std::unique_ptr<ModelAgent> ModelAgent::from_checkpoint(const std::string& path,
 }
 
 void ModelAgent::reset(const world::World& world, std::uint64_t) {
-  if (!renderer_ || town_ != &world.network()) {
+  if (!renderer_ || town_ != &world.network() || town_name_ != world.config().town) {
     renderer_.reset();
     render::RendererOptions options;
     options.cameras = {camera_};
     renderer_ = std::make_unique<render::Renderer>(world.network(), world.scene(), options);
     town_ = &world.network();
+    town_name_ = world.config().town;
   }
   renderer_->set_weather(world.weather());
   driver_.reset();

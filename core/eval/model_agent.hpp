@@ -39,7 +39,10 @@ class ModelAgent final : public DrivingAgent {
   agents::ModelDriver driver_;
   render::CameraSpec camera_;
   std::unique_ptr<render::Renderer> renderer_;
-  const map::RoadNetwork* town_ = nullptr;  // the network renderer_ was built for
+  // The town renderer_ was built for: the world's network and its name (a network address alone
+  // could be reused by another world's town).
+  const map::RoadNetwork* town_ = nullptr;
+  std::string town_name_;
   world::WorldSnapshot snapshot_;
   std::vector<std::uint8_t> image_;
   bool seen_ = false;  // image_ holds a frame of this episode
