@@ -61,7 +61,7 @@ def agent_label(agent):
     return '%s/%s' % (parent, os.path.basename(agent)) if parent else os.path.basename(agent)
 
 
-def report_markdown(result, agent, settings):
+def report_markdown(result, agent, settings, video='run1.mp4'):
     """The report of one evaluation: settings, the runs, the summary, the paper's tables."""
     s = result['summary']
     label = agent_label(agent)
@@ -84,8 +84,8 @@ def report_markdown(result, agent, settings):
               '', '## Beside the paper', '',
               'Table 3 (route completion):', '', completion_table({label + ' (ours)': result}),
               '', 'Table 4 (failures per run):', '', failures_table({label + ' (ours)': result}),
-              '', 'Files: evaluation.json, trajectories.png (every run on the map), run1.mp4 '
-              '(the first run%s).' % ('' if label == 'autopilot' else
+              '', 'Files: evaluation.json, trajectories.png (every run on the map), %s '
+              '(the first run%s).' % (video, '' if label == 'autopilot' else
                                       ', camera view beside the top-down view'), '']
     return '\n'.join(lines)
 
@@ -176,6 +176,8 @@ def evaluate(agent='autopilot', town='town2', route='default', runs=10, vehicles
             settings.update(brake_threshold=brake_threshold,
                             sequence_interval=sequence_interval)
         # evaluation.json last: its presence says that the whole evaluation is there.
-        write_text_atomic(os.path.join(out, 'report.md'), report_markdown(result, agent, settings))
+        shown = os.path.relpath(video, out)
+        write_text_atomic(os.path.join(out, 'report.md'),
+                          report_markdown(result, agent, settings, shown))
         write_text_atomic(os.path.join(out, 'evaluation.json'), json.dumps(result, indent=1))
     return result
