@@ -101,8 +101,9 @@ def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
           max_batches=0, progress=None, on_epoch=None):
     """Trains `model` ('cnn', 'cnn_lstm' or a spec text) on the training set `data` into the run
     folder `out`. progress(done, total, message) after every batch (done/total in training and
-    validation batches of the run) -> truthy cancels; on_epoch(epoch, epochs, summary) after each committed epoch. Ctrl-C
-    cancels cleanly and raises KeyboardInterrupt; the run stays resumable. Returns a dict:
+    validation batches of the run) -> truthy cancels; on_epoch(epoch, epochs, summary) after each
+    committed epoch. Ctrl-C cancels cleanly and raises KeyboardInterrupt; the run stays
+    resumable. Returns a dict:
     epochs_completed, epochs_run, best_epoch, best_val_loss, stopped_early, finished, resumed,
     train_items, val_items, items_per_s, elapsed_s, best (path), history (one dict per epoch)."""
     lib = load()
