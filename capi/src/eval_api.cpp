@@ -112,7 +112,7 @@ E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** 
     driver.brake_threshold = p.brake_threshold;
     driver.sequence_interval = p.sequence_interval;
     driver.threads = p.model_threads;
-    e2e::require(p.model_threads >= 0, "params.model_threads must be 0 (every core) or more, got " +
+    e2e::require(p.model_threads >= 0, "params.model_threads must be 0 (automatic) or more, got " +
                                            std::to_string(p.model_threads));
     auto agent = e2e::eval::make_agent(p.agent, driver);
     std::unique_ptr<e2e::eval::TopdownVideo> video;

@@ -16,7 +16,7 @@ constexpr const char* kOutputNames[3] = {"steer", "throttle", "brake"};
 
 nn::ModelOptions model_options(const ModelDriverOptions& o) {
   nn::ModelOptions m;
-  m.threads = o.threads;
+  m.threads = o.threads == 0 ? 1 : std::max(1, o.threads);  // the constructor checks the value
   return m;
 }
 
@@ -37,7 +37,9 @@ ModelDriver::ModelDriver(std::unique_ptr<nn::Model> model, ModelDriverOptions op
           "model driver: sequence interval must be at least 1, got " +
               std::to_string(options_.sequence_interval));
   require(std::isfinite(options_.brake_threshold), "model driver: brake threshold must be finite");
-  model_->set_threads(options_.threads);
+  require(options_.threads >= 0, "model driver: threads must be 0 (automatic: 1) or more, got " +
+                                     std::to_string(options_.threads));
+  model_->set_threads(options_.threads == 0 ? 1 : options_.threads);
   slots_ = static_cast<std::size_t>(spec.sequence - 1) *
                static_cast<std::size_t>(options_.sequence_interval) +
            1;

@@ -33,7 +33,10 @@ namespace e2e::agents {
 struct ModelDriverOptions {
   double brake_threshold = 0.4;  // brake only above this predicted brake
   int sequence_interval = 3;     // control steps between the frames of a sequence
-  int threads = 0;               // the model's kernels; 0: every core
+  // The model's kernels. 0: one thread, measured fastest on the 2-core machine: one frame per
+  // step is too little work to share, and the software rasteriser wants the other core (two
+  // threads ran 2 to 5 times slower there). Give a count to use more.
+  int threads = 0;
 };
 
 class ModelDriver {

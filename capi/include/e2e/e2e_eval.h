@@ -38,7 +38,8 @@ typedef struct e2e_eval_params {
   /* A model agent's driver (ignored for the autopilot); see docs/EVALUATE.md. */
   double brake_threshold;    /* default 0.4: brake only when the predicted brake is above it */
   int32_t sequence_interval; /* default 3: steps between a sequence model's frames */
-  int32_t model_threads;     /* default 0: every core */
+  int32_t model_threads;     /* default 0: automatic, 1 thread (fastest beside a software
+                                renderer; docs/EVALUATE.md); or a thread count */
 } e2e_eval_params_t;
 
 E2E_API e2e_status_t e2e_eval_default_params(e2e_eval_params_t* params);

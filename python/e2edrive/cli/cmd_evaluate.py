@@ -38,7 +38,7 @@ def register(sub):
     p.add_argument('--sequence-interval', type=int, default=3, metavar='K',
                    help="steps between a sequence model's frames (default 3, as trained)")
     p.add_argument('--model-threads', type=int, default=0, metavar='T',
-                   help="the model's threads (0: every core)")
+                   help="the model's threads (0: automatic, 1; see docs/EVALUATE.md)")
     p.add_argument('--json', action='store_true', help='print JSON')
     p.add_argument('--out', metavar='DIR',
                    help='write DIR/evaluation.json, report.md, trajectories.png and run1.mp4')
@@ -77,7 +77,7 @@ def _check(args):
     if args.sequence_interval < 1:
         raise UsageError('--sequence-interval must be at least 1, got %d' % args.sequence_interval)
     if args.model_threads < 0:
-        raise UsageError('--model-threads must be 0 (every core) or more, got %d'
+        raise UsageError('--model-threads must be 0 (automatic) or more, got %d'
                          % args.model_threads)
     if args.out and os.path.exists(args.out) and not os.path.isdir(args.out):
         raise UsageError('--out %s: exists and is not a folder' % args.out)
