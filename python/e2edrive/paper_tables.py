@@ -1,5 +1,10 @@
-"""The paper's result tables (Tables 3 and 4 of Haavaldsen et al.) and ours beside them, as
-Markdown. Our rows come from `evaluate()` results ({"runs", "summary"})."""
+"""The paper's tables (Tables 1-4 of Haavaldsen et al.) and ours beside them, as Markdown. Our
+rows of Tables 3 and 4 come from `evaluate()` results ({"runs", "summary"})."""
+
+# Table 1: observations of the collected datasets.
+PAPER_DATASETS = {'Training (paper, Town01)': 117889, 'Testing (paper, Town02)': 23173}
+# Table 2: validation and test loss (MSE of steer, throttle, brake) of the best epoch.
+PAPER_LOSSES = {'CNN (paper)': (0.016, 0.023), 'CNN-LSTM (paper)': (0.014, 0.022)}
 
 # Table 3: route completions out of 10 and average route completion (mean, std in %).
 PAPER_COMPLETION = {
@@ -40,4 +45,20 @@ def failures_table(ours):
         mean, std = s['failures_per_run'], s.get('failures_per_run_std', {})
         lines.append('| %s | %s |' % (name, ' | '.join(
             '%.2f +/- %.2f' % (mean[k], std.get(k, 0.0)) for k in SEVERITIES)))
+    return '\n'.join(lines)
+
+
+def datasets_table(ours):
+    """Table 1. ours: {row name: observations}."""
+    lines = ['| Dataset | Observations |', '| --- | --- |']
+    for name, n in list(PAPER_DATASETS.items()) + list(ours.items()):
+        lines.append('| %s | %s |' % (name, '{:,}'.format(int(n)).replace(',', ' ')))
+    return '\n'.join(lines)
+
+
+def loss_table(ours):
+    """Table 2. ours: {row name: (validation loss, test loss)}."""
+    lines = ['| Model | Validation loss | Test loss |', '| --- | --- | --- |']
+    for name, (val, test) in list(PAPER_LOSSES.items()) + list(ours.items()):
+        lines.append('| %s | %.3f | %.3f |' % (name, val, test))
     return '\n'.join(lines)

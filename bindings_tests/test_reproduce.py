@@ -1,0 +1,124 @@
+"""./e2e reproduce end to end at a micro scale (a tiny scale's settings overridden to seconds of
+data and a few batches): every stage runs, the report has the paper's tables and report.json the
+agreed keys, and an interrupted run resumed gives the same result as an uninterrupted one."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), '..'))
+MICRO = ['--train-observations', '240', '--test-observations', '60', '--episode-frames', '60',
+         '--cnn-epochs', '2', '--lstm-epochs', '2', '--runs', '1', '--time-limit', '4',
+         '--threads', '2', '--jobs', '2']
+
+
+def _env():
+    return dict(os.environ, PYTHONPATH=os.path.join(ROOT, 'python'))
+
+
+def _reproduce(out, *extra):
+    return subprocess.run([sys.executable, '-m', 'e2edrive', 'reproduce', '--scale', 'tiny',
+                           '--out', str(out)] + MICRO + list(extra), env=_env(),
+                          capture_output=True, text=True, timeout=900)
+
+
+@pytest.fixture(scope='module')
+def uninterrupted(tmp_path_factory):
+    out = tmp_path_factory.mktemp('repro') / 'a'
+    r = _reproduce(out)
+    assert r.returncode == 0, r.stderr[-3000:]
+    return out, r
+
+
+def test_report_holds_the_papers_tables_and_ours(uninterrupted):
+    out, r = uninterrupted
+    report = (out / 'report.md').read_text()
+    for needle in ('Table 1', 'Table 2', 'Table 3', 'Table 4', 'CNN-LSTM (paper) | 5/10 | 81% +/- 9',
+                   'CNN (ours)', 'CNN-LSTM (ours)', 'Autopilot (ours)', '117 889'):
+        assert needle in report, needle
+    assert 'Route completions' in r.stdout
+    data = json.loads((out / 'report.json').read_text())
+    for agent in ('cnn', 'cnn_lstm', 'autopilot'):
+        assert set(data[agent]) >= {'runs', 'summary'}
+        assert data[agent]['summary']['runs'] == 1
+    for model in ('cnn', 'cnn_lstm'):
+        loss = data['test_loss'][model]
+        assert loss['items'] > 0 and loss['loss'] >= 0
+        assert set(loss['per_output']) == {'steer', 'throttle', 'brake'}
+        assert (out / model / 'best.e2e').exists()
+        assert data['training'][model]['epochs_completed'] == 2
+    assert data['datasets']['train']['observations'] == 240
+    assert not [p for _, _, files in os.walk(out) for p in files if '.tmp.' in p]
+
+
+def test_rerun_of_a_finished_reproduction_changes_nothing(uninterrupted):
+    out, _ = uninterrupted
+    before = (out / 'report.json').read_text()
+    best = (out / 'cnn_lstm' / 'best.e2e').read_bytes()
+    r = _reproduce(out)
+    assert r.returncode == 0, r.stderr[-3000:]
+    after = json.loads((out / 'report.json').read_text())
+    expected = json.loads(before)
+    for key in ('cnn', 'cnn_lstm', 'autopilot', 'test_loss', 'training', 'datasets'):
+        assert after[key] == expected[key], key
+    assert (out / 'cnn_lstm' / 'best.e2e').read_bytes() == best
+
+
+def test_interrupted_and_resumed_equals_uninterrupted(uninterrupted, tmp_path):
+    a, _ = uninterrupted
+    b = tmp_path / 'b'
+    cmd = [sys.executable, '-m', 'e2edrive', 'reproduce', '--scale', 'tiny', '--out', str(b)] + MICRO
+    proc = subprocess.Popen(cmd, env=_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)
+    # Interrupt in the middle of the second training (the first has then finished).
+    seen = ''
+    for line in proc.stderr:
+        seen += line
+        if line.startswith('== train cnn_lstm'):
+            time.sleep(1.0)
+            proc.send_signal(signal.SIGINT)
+            break
+    _, rest = proc.communicate(timeout=300)
+    assert proc.returncode != 0, 'the run finished before it could be interrupted'
+    assert 'interrupted' in (seen + rest)
+    assert not (b / 'report.json').exists()
+    r = _reproduce(b)
+    assert r.returncode == 0, r.stderr[-3000:]
+    ra = json.loads((a / 'report.json').read_text())
+    rb = json.loads((b / 'report.json').read_text())
+    for key in ('cnn', 'cnn_lstm', 'autopilot', 'test_loss', 'training', 'datasets'):
+        assert ra[key] == rb[key], key
+    for model in ('cnn', 'cnn_lstm'):
+        assert (a / model / 'best.e2e').read_bytes() == (b / model / 'best.e2e').read_bytes()
+
+
+def test_other_settings_into_the_same_folder_are_refused(uninterrupted):
+    out, _ = uninterrupted
+    r = _reproduce(out, '--seed', '5')
+    assert r.returncode == 2
+    assert 'other settings' in r.stderr and 'seed' in r.stderr
+
+
+def test_bad_arguments_exit_2(tmp_path):
+    r = subprocess.run([sys.executable, '-m', 'e2edrive', 'reproduce', '--out', str(tmp_path),
+                        '--runs', '0'], env=_env(), capture_output=True, text=True)
+    assert r.returncode == 2 and '--runs' in r.stderr
+    r = subprocess.run([sys.executable, '-m', 'e2edrive', 'reproduce', '--scale', 'huge', '--out',
+                        str(tmp_path)], env=_env(), capture_output=True, text=True)
+    assert r.returncode == 2
+
+
+def test_demo_is_the_tiny_reproduction(uninterrupted):
+    """./e2e demo runs `reproduce --scale tiny`: into a finished micro reproduction of the same
+    settings it resumes (nothing to do) and prints the same tables."""
+    out, _ = uninterrupted
+    micro = [a for a in MICRO[:-4]]  # without --threads/--jobs, which are not settings
+    r = subprocess.run([sys.executable, '-m', 'e2edrive', 'demo', '--out', str(out)] + micro,
+                       env=_env(), capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert (out / 'report.md').read_text() in r.stdout
+    assert 'Failures per run (paper Table 4)' in r.stdout

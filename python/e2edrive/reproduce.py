@@ -1,0 +1,251 @@
+"""reproduce(): the paper's whole experiment in one resumable pipeline (./e2e reproduce).
+
+Stages, each leaving its result in OUT/ and skipped when a rerun finds it complete:
+  1. collect the training recording in the training town (both traffic settings, the four weathers,
+     noise and recovery episodes)                                   OUT/data/train_recording
+  2. collect the test recording in the test town (with traffic only, as the paper's test set)
+                                                                    OUT/data/test_recording
+  3. prepare the training set (side cameras, augmentation, balance, 70/30 split, sequences)
+     and the test set (the same steps without augmentation)         OUT/data/train_set, test_set
+  4. train the CNN and the CNN-LSTM, keeping the best-validation epoch   OUT/cnn, OUT/cnn_lstm
+  5. test loss of both models on the test set (the paper's Table 2)     OUT/test_loss.json
+  6. closed-loop evaluation of the autopilot and both models on the test town's route
+                                                                    OUT/eval_<agent>/
+  7. OUT/report.md and OUT/report.json with the paper's Tables 1-4 beside ours.
+
+Every stage is deterministic for a given configuration and thread count, and the ones that take
+long resume where they stopped (collection by episode, training by epoch), so an interrupted run
+continues to the same result. OUT/reproduce.json holds the configuration; rerunning into OUT with
+a different one is refused rather than mixing two experiments."""
+import json
+import os
+import time
+
+from .atomic import write_text_atomic
+from .data import PAPER_WEATHERS, collect, prepare
+from .evaluate import evaluate
+from .paper_tables import (PAPER_DATASETS, PAPER_LOSSES, completion_table, datasets_table,
+                           failures_table, loss_table)
+
+# The scales. tiny: the demo, minutes; small: about 20,000 training observations, a few hours on
+# a 2-core CPU; paper: the paper's dataset sizes and 100 epochs.
+SCALES = {
+    'tiny': dict(train_observations=1200, test_observations=400, cnn_epochs=3, lstm_epochs=3,
+                 runs=2, time_limit_s=0.0, train_vehicles=20, test_vehicles=15),
+    'small': dict(train_observations=20000, test_observations=4000, cnn_epochs=6,
+                  lstm_epochs=3, runs=10, time_limit_s=0.0, train_vehicles=20, test_vehicles=15),
+    'paper': dict(train_observations=117889, test_observations=23173, cnn_epochs=100,
+                  lstm_epochs=100, runs=10, time_limit_s=0.0, train_vehicles=20,
+                  test_vehicles=15),
+}
+# Settings every scale shares (the paper's section 4, NOTES.md).
+COMMON = dict(weathers=list(PAPER_WEATHERS), noise=0.2, recovery=0.2, episode_frames=400,
+              batch=32, learning_rate=1e-3, brake_threshold=0.4, sequence_interval=3)
+MODELS = ('cnn', 'cnn_lstm')
+AGENTS = ('autopilot',) + MODELS
+ROW_NAMES = {'autopilot': 'Autopilot (ours)', 'cnn': 'CNN (ours)', 'cnn_lstm': 'CNN-LSTM (ours)'}
+
+
+class ConfigMismatch(ValueError):
+    """OUT holds another experiment."""
+
+
+def make_config(scale='tiny', town_train='town1', town_test='town2', seed=0, **overrides):
+    """The full configuration of a run: the scale's settings, the shared ones, then overrides
+    (any key of a scale, e.g. runs=1 or cnn_epochs=1, for quick checks)."""
+    if scale not in SCALES:
+        raise ValueError('scale must be one of %s, got %r' % (', '.join(SCALES), scale))
+    config = dict(COMMON, **SCALES[scale])
+    for key, value in overrides.items():
+        if key not in config:
+            raise ValueError('unknown reproduce setting %r' % key)
+        if value is not None:
+            config[key] = value
+    config.update(scale=scale, town_train=str(town_train), town_test=str(town_test),
+                  seed=int(seed))
+    for key in ('train_observations', 'test_observations', 'cnn_epochs', 'lstm_epochs', 'runs',
+                'episode_frames'):
+        if int(config[key]) < 1:
+            raise ValueError('%s must be at least 1, got %r' % (key, config[key]))
+    return config
+
+
+def _identity(config):
+    """The settings that decide the results (not threads or jobs)."""
+    return {k: v for k, v in sorted(config.items())}
+
+
+def _check_out(out, config):
+    path = os.path.join(out, 'reproduce.json')
+    if os.path.exists(path):
+        with open(path) as f:
+            old = json.load(f).get('config')
+        if old != _identity(config):
+            diff = sorted(k for k in set(old or {}) | set(config)
+                          if (old or {}).get(k) != config.get(k))
+            raise ConfigMismatch('%s holds a reproduction with other settings (%s); use another '
+                                 '--out or the same settings' % (out, ', '.join(diff)))
+    else:
+        write_text_atomic(path, json.dumps({'config': _identity(config)}, indent=1))
+
+
+class _Stages:
+    """Runs the stages with a log line and a progress bar each."""
+
+    def __init__(self, out, config, jobs, threads, log, make_bar):
+        self.out, self.config, self.jobs, self.threads = out, config, jobs, threads
+        self.log, self.make_bar = log, make_bar
+
+    def path(self, *parts):
+        return os.path.join(self.out, *parts)
+
+    def _run(self, label, fn, **kwargs):
+        self.log('== %s' % label)
+        bar = self.make_bar(label) if self.make_bar else None
+        try:
+            return fn(progress=bar, **kwargs)
+        finally:
+            if bar is not None:
+                bar.finish()
+
+    def collect(self):
+        c = self.config
+        result = {}
+        for name, town, observations, vehicles, seed in (
+                ('train', c['town_train'], c['train_observations'], (0, c['train_vehicles']),
+                 c['seed']),
+                ('test', c['town_test'], c['test_observations'], (c['test_vehicles'],),
+                 c['seed'] + 1)):
+            r = self._run('collect %s set in %s' % (name, town), collect,
+                          out=self.path('data', '%s_recording' % name), town=town,
+                          observations=observations, weathers=c['weathers'], vehicles=vehicles,
+                          noise=c['noise'], recovery=c['recovery'], seed=seed, jobs=self.jobs,
+                          episode_frames=c['episode_frames'])
+            result[name] = {'town': town, 'observations': r['observations'],
+                            'episodes': r['episodes']}
+        return result
+
+    def prepare(self):
+        sets = {}
+        # The test set is the test recording as it is: every camera sample, no augmentation and
+        # no balancing (noisy frames stay out: their labels are not what the expert did there).
+        test_options = dict(augment=False, small_steer_keep=1.0, large_steer_copies=0,
+                            balance_hlc=False, stationary_keep=1.0)
+        for name, options in (('train', {}), ('test', test_options)):
+            out = self.path('data', '%s_set' % name)
+            set_json = os.path.join(out, 'set.json')
+            if os.path.exists(set_json):  # prepare writes set.json last: the set is whole
+                with open(set_json) as f:
+                    sets[name] = json.load(f)
+                continue
+            self.log('== prepare %s set' % name)
+            sets[name] = prepare(self.path('data', '%s_recording' % name), out,
+                                 seed=self.config['seed'], threads=self.threads, **options)
+        return sets
+
+    def train(self, model):
+        from .train import train
+        c = self.config
+        run = self.path(model)
+        epochs = c['cnn_epochs'] if model == 'cnn' else c['lstm_epochs']
+        return self._run('train %s (%d epochs)' % (model, epochs), train,
+                         data=self.path('data', 'train_set'), model=model, out=run, epochs=epochs,
+                         batch=c['batch'], seed=c['seed'], threads=self.threads,
+                         learning_rate=c['learning_rate'],
+                         resume=os.path.exists(os.path.join(run, 'train.json')))
+
+    def test_losses(self):
+        path = self.path('test_loss.json')
+        if os.path.exists(path):
+            with open(path) as f:
+                return json.load(f)
+        from .train import test_loss
+        losses = {}
+        for model in MODELS:
+            losses[model] = self._run('test loss of %s' % model, test_loss,
+                                      checkpoint=self.path(model, 'best.e2e'),
+                                      data=self.path('data', 'test_set'), split='all',
+                                      threads=self.threads)
+        write_text_atomic(path, json.dumps(losses, indent=1))
+        return losses
+
+    def evaluate(self, agent):
+        c = self.config
+        out = self.path('eval_%s' % agent)
+        done = os.path.join(out, 'evaluation.json')
+        if os.path.exists(done):  # written last, atomically
+            with open(done) as f:
+                return json.load(f)
+        checkpoint = agent if agent == 'autopilot' else self.path(agent, 'best.e2e')
+        return self._run('evaluate %s in %s (%d runs)' % (agent, c['town_test'], c['runs']),
+                         evaluate, agent=checkpoint, town=c['town_test'], route='default',
+                         runs=c['runs'], vehicles=c['test_vehicles'], seed=c['seed'],
+                         weathers=c['weathers'], time_limit_s=c['time_limit_s'],
+                         brake_threshold=c['brake_threshold'],
+                         sequence_interval=c['sequence_interval'], model_threads=self.threads,
+                         out=out)
+
+
+def reproduce(scale='tiny', out='reproduce', town_train='town1', town_test='town2', seed=0,
+              jobs=0, threads=0, log=None, make_bar=None, **overrides):
+    """Runs (or resumes) the experiment into `out` and returns the report dict (report.json).
+    log(line) gets one line per stage; make_bar(label) -> progress callback with finish()."""
+    config = make_config(scale, town_train, town_test, seed, **overrides)
+    os.makedirs(out, exist_ok=True)
+    _check_out(out, config)
+    stages = _Stages(out, config, int(jobs), int(threads), log or (lambda line: None), make_bar)
+    start = time.monotonic()
+    datasets = stages.collect()
+    sets = stages.prepare()
+    training = {}
+    for model in MODELS:
+        t = stages.train(model)
+        training[model] = {k: t[k] for k in ('epochs_completed', 'best_epoch', 'best_val_loss',
+                                             'stopped_early', 'train_items', 'val_items')}
+    losses = stages.test_losses()
+    evaluations = {agent: stages.evaluate(agent) for agent in AGENTS}
+    report = {'scale': scale, 'config': config, 'datasets': datasets, 'sets': sets,
+              'training': training, 'test_loss': losses,
+              'elapsed_s_this_session': time.monotonic() - start}
+    report.update(evaluations)
+    write_text_atomic(os.path.join(out, 'report.json'), json.dumps(report, indent=1))
+    write_text_atomic(os.path.join(out, 'report.md'), report_markdown(report))
+    return report
+
+
+def report_markdown(report):
+    """The report: the paper's Tables 1-4 with our rows beside the paper's."""
+    c = report['config']
+    route = report['autopilot']['runs'][0]['route_length_m']
+    ours = {ROW_NAMES[a]: report[a] for a in ('cnn', 'cnn_lstm', 'autopilot')}
+    datasets = {'Training (ours, %s)' % c['town_train']: report['datasets']['train']['observations'],
+                'Testing (ours, %s)' % c['town_test']: report['datasets']['test']['observations']}
+    losses = {ROW_NAMES[m]: (report['training'][m]['best_val_loss'], report['test_loss'][m]['loss'])
+              for m in MODELS}
+    lines = [
+        '# e2edrive reproduction (scale %s)' % report['scale'], '',
+        'Trained in %s, tested in the unseen %s on its default route (%.0f m) with %d vehicles, '
+        '%d run(s) per agent cycling %s%s. Command: `./e2e reproduce --scale %s` (settings in '
+        'report.json).' % (c['town_train'], c['town_test'], route, c['test_vehicles'], c['runs'],
+                           ', '.join(c['weathers']),
+                           ', each cut at %g s' % c['time_limit_s'] if c['time_limit_s'] else '',
+                           report['scale']), '',
+        '## Datasets (paper Table 1)', '', datasets_table(datasets), '',
+        '## Validation and test loss (paper Table 2)', '', loss_table(losses), '',
+        'Best epochs: CNN %d of %d, CNN-LSTM %d of %d (the paper: 66 and 81 of 100).' % (
+            report['training']['cnn']['best_epoch'], report['training']['cnn']['epochs_completed'],
+            report['training']['cnn_lstm']['best_epoch'],
+            report['training']['cnn_lstm']['epochs_completed']), '',
+        '## Route completion (paper Table 3)', '', completion_table(ours), '',
+        '## Failures per run (paper Table 4)', '', failures_table(ours), '',
+        '## Driving score (CARLA leaderboard)', '',
+        '| Agent | Driving score |', '| --- | --- |']
+    for name, result in ours.items():
+        lines.append('| %s | %.3f |' % (name, result['summary']['driving_score_mean']))
+    lines += ['', '## Files', '',
+              'Loss curves: [cnn/loss.png](cnn/loss.png), [cnn_lstm/loss.png](cnn_lstm/loss.png) '
+              '(per epoch: RUN/history.csv). Per agent, the runs, trajectories on the map and a video '
+              'of the first run (camera beside the top-down view): ' + ', '.join(
+                  '[%s](eval_%s/report.md) ([map](eval_%s/trajectories.png), '
+                  '[video](eval_%s/run1.mp4))' % (a, a, a, a) for a in AGENTS) + '.', '']
+    return '\n'.join(lines)
