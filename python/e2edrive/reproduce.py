@@ -32,8 +32,8 @@ from .paper_tables import (PAPER_DATASETS, PAPER_LOSSES, completion_table, datas
 SCALES = {
     'tiny': dict(train_observations=1200, test_observations=400, cnn_epochs=3, lstm_epochs=3,
                  runs=2, time_limit_s=0.0, train_vehicles=20, test_vehicles=15),
-    'small': dict(train_observations=20000, test_observations=4000, cnn_epochs=6,
-                  lstm_epochs=3, runs=10, time_limit_s=0.0, train_vehicles=20, test_vehicles=15),
+    'small': dict(train_observations=20000, test_observations=4000, cnn_epochs=3,
+                  lstm_epochs=1, runs=10, time_limit_s=0.0, train_vehicles=20, test_vehicles=15),
     'paper': dict(train_observations=117889, test_observations=23173, cnn_epochs=100,
                   lstm_epochs=100, runs=10, time_limit_s=0.0, train_vehicles=20,
                   test_vehicles=15),
