@@ -29,7 +29,11 @@ if(E2E_WERROR)
 endif()
 
 if(E2E_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 -g1 (line tables): what the sanitizers' reports need, at about half the compile time of
+  # -O2 -g (world.cpp: 3.5 s against 7.1 s),
+  # which keeps the sanitized stage of ./e2e test within its budget on two cores.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
