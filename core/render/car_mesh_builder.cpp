@@ -86,7 +86,7 @@ void add_wheel(MeshData& m, float x, float y_inner, float y_outer, float z, floa
 
 }  // namespace
 
-MeshData build_car_mesh() {
+MeshData build_car_mesh(std::size_t* distant_indices) {
   MeshData m;
   const std::pair<Rgb8, Surface> paint{kPaintWhite, Surface::kPaint};
   const std::pair<Rgb8, Surface> under{kUnder, Surface::kMatte};
@@ -107,11 +107,6 @@ MeshData build_car_mesh() {
   const std::pair<Rgb8, Surface> glass{kGlass, Surface::kCarGlass};
   extrude_profile(m, {{-1.62f, 0.91f}, {0.84f, 0.90f}, {-0.05f, 1.47f}, {-1.28f, 1.47f}}, 0.80f,
                   kGlass, Surface::kCarGlass, {under, glass, paint, glass});
-  // Wheels, outer faces just outside the body.
-  for (const float x : {1.40f, -1.40f}) {
-    add_wheel(m, x, 0.72f, 0.955f, 0.34f, 0.34f);
-    add_wheel(m, x, -0.72f, -0.955f, 0.34f, 0.34f);
-  }
   // Head lights (uv.x 0) at the front, brake lights (uv.x 1) at the back.
   for (const float side : {1.0f, -1.0f}) {
     const float y0 = side * 0.52f, y1 = side * 0.84f;
@@ -122,6 +117,13 @@ MeshData build_car_mesh() {
              {-2.305f, yb, 0.64f}, {235, 20, 20}, Surface::kCarLight,
              {{{1, 0}, {1, 0}, {1, 0}, {1, 0}}});
   }
+  // Wheels last (see kCarDistantIndices), outer faces just outside the body.
+  const std::size_t without_wheels = m.indices.size();
+  for (const float x : {1.40f, -1.40f}) {
+    add_wheel(m, x, 0.72f, 0.955f, 0.34f, 0.34f);
+    add_wheel(m, x, -0.72f, -0.955f, 0.34f, 0.34f);
+  }
+  if (distant_indices != nullptr) *distant_indices = without_wheels;
   return m;
 }
 

@@ -4,6 +4,7 @@
 // car of kCarReferenceSize (length, width, height) with its origin on the ground at the centre of
 // its bounding box; an instance scales it to its own dimensions.
 #include <array>
+#include <cstddef>
 
 #include "core/render/mesh_data.hpp"
 
@@ -11,6 +12,8 @@ namespace e2e::render {
 
 inline constexpr std::array<float, 3> kCarReferenceSize{4.6f, 1.9f, 1.5f};
 
-MeshData build_car_mesh();
+// The wheels come last: the first `*distant_indices` indices (when asked for) are the car without
+// them, drawn for cars beyond the renderer's detail range, where a wheel is under two pixels.
+MeshData build_car_mesh(std::size_t* distant_indices = nullptr);
 
 }  // namespace e2e::render

@@ -8,6 +8,7 @@
 #include "core/render/car_mesh_builder.hpp"
 #include "core/render/scene_shaders.hpp"
 #include "core/render/sky_noise.hpp"
+#include "core/render/vehicle_shadows.hpp"
 
 namespace e2e::render {
 
@@ -78,12 +79,13 @@ void set_instance_attributes(std::size_t base) {
 
 }  // namespace
 
-GpuScene::GpuScene(const SceneMeshes& meshes)
+GpuScene::GpuScene(const SceneMeshes& meshes, double detail_range_m)
     : tiles_(meshes.tiles.tiles),
       static_indices_(meshes.tiles.indices.size()),
       static_vao_(make_vertex_array()),
       sign_vao_(make_vertex_array()),
       car_vao_(make_vertex_array()),
+      car_shadow_vao_(make_vertex_array()),
       static_vbo_(make_buffer()),
       static_ibo_(make_buffer()),
       sign_vbo_(make_buffer()),
@@ -91,16 +93,20 @@ GpuScene::GpuScene(const SceneMeshes& meshes)
       car_vbo_(make_buffer()),
       car_ibo_(make_buffer()),
       instance_vbo_(make_buffer()),
+      car_shadow_vbo_(make_buffer()),
       atlas_(make_texture()),
-      noise_(make_texture()) {
+      noise_(make_texture()),
+      detail_range_m_(detail_range_m) {
   upload_mesh(meshes.tiles.vertices, meshes.tiles.indices, static_vao_.get(), static_vbo_.get(),
               static_ibo_.get());
   upload_mesh(meshes.sign_faces.vertices, meshes.sign_faces.indices, sign_vao_.get(),
               sign_vbo_.get(), sign_ibo_.get());
   sign_indices_ = static_cast<GLsizei>(meshes.sign_faces.indices.size());
-  const MeshData car = build_car_mesh();
+  std::size_t distant = 0;
+  const MeshData car = build_car_mesh(&distant);
   upload_mesh(car.vertices, car.indices, car_vao_.get(), car_vbo_.get(), car_ibo_.get());
   car_indices_ = static_cast<GLsizei>(car.indices.size());
+  distant_car_indices_ = static_cast<GLsizei>(distant);
 
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
   glBufferData(GL_ARRAY_BUFFER, sizeof(VehicleInstance), nullptr, GL_STREAM_DRAW);
@@ -109,6 +115,11 @@ GpuScene::GpuScene(const SceneMeshes& meshes)
     glEnableVertexAttribArray(4 + i);
     glVertexAttribDivisor(4 + i, 1);
   }
+  glBindVertexArray(car_shadow_vao_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, car_shadow_vbo_.get());
+  glBufferData(GL_ARRAY_BUFFER, 3 * sizeof(float), nullptr, GL_STREAM_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
@@ -120,13 +131,18 @@ GpuScene::GpuScene(const SceneMeshes& meshes)
   glBindTexture(GL_TEXTURE_2D, noise_.get());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glBindTexture(GL_TEXTURE_2D, 0);
+  for (const TileRange& t : tiles_) {
+    bounds_.grow(t.bounds.min);
+    bounds_.grow(t.bounds.max);
+  }
   order_.reserve(tiles_.size());
   counts_.reserve(tiles_.size());
   offsets_.reserve(tiles_.size());
 }
 
 void GpuScene::set_vehicles(const std::vector<world::VehicleSnapshot>& vehicles, int skip_id,
-                            const std::vector<Frustum>& passes) {
+                            const std::vector<Frustum>& passes,
+                            const std::vector<Eigen::Vector3d>& eyes) {
   candidates_.clear();
   spheres_.clear();
   for (const world::VehicleSnapshot& v : vehicles) {
@@ -163,16 +179,23 @@ void GpuScene::set_vehicles(const std::vector<world::VehicleSnapshot>& vehicles,
   }
   instance_bytes_.clear();
   pass_instances_.clear();
-  for (const Frustum& f : passes) {
-    const std::size_t first = instance_bytes_.size() / sizeof(VehicleInstance);
-    for (std::size_t i = 0; i < spheres_.size(); ++i) {
-      const auto& [x, y, z, r] = spheres_[i];
-      if (!f.intersects_sphere({x, y, z}, r)) continue;
-      const auto* src = candidates_.data() + i * sizeof(VehicleInstance);
-      instance_bytes_.insert(instance_bytes_.end(), src, src + sizeof(VehicleInstance));
+  for (std::size_t p = 0; p < passes.size(); ++p) {
+    PassInstances pass;
+    pass.first = instance_bytes_.size() / sizeof(VehicleInstance);
+    // Near ones first, then far ones.
+    for (const bool near : {true, false}) {
+      for (std::size_t i = 0; i < spheres_.size(); ++i) {
+        const auto& [x, y, z, r] = spheres_[i];
+        if (!passes[p].intersects_sphere({x, y, z}, r)) continue;
+        const double dx = x - eyes[p].x(), dy = y - eyes[p].y();
+        const double reach = detail_range_m_ + r;
+        if ((dx * dx + dy * dy <= reach * reach) != near) continue;
+        const auto* src = candidates_.data() + i * sizeof(VehicleInstance);
+        instance_bytes_.insert(instance_bytes_.end(), src, src + sizeof(VehicleInstance));
+        ++(near ? pass.near : pass.far);
+      }
     }
-    const std::size_t count = instance_bytes_.size() / sizeof(VehicleInstance) - first;
-    pass_instances_.push_back({first, static_cast<GLsizei>(count)});
+    pass_instances_.push_back(pass);
   }
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
   glBufferData(GL_ARRAY_BUFFER,
@@ -193,7 +216,13 @@ int GpuScene::cull_tiles(const Frustum& frustum, const Eigen::Vector3d& eye) {
     if (!frustum.intersects(t.bounds)) continue;
     const double dx = 0.5 * double(t.bounds.min[0] + t.bounds.max[0]) - eye.x();
     const double dy = 0.5 * double(t.bounds.min[1] + t.bounds.max[1]) - eye.y();
-    order_.push_back({dx * dx + dy * dy, i});
+    // Ground distance from the eye to the nearest point of the tile's box.
+    const double gx =
+        std::max({double(t.bounds.min[0]) - eye.x(), 0.0, eye.x() - double(t.bounds.max[0])});
+    const double gy =
+        std::max({double(t.bounds.min[1]) - eye.y(), 0.0, eye.y() - double(t.bounds.max[1])});
+    order_.push_back(
+        {dx * dx + dy * dy, i, gx * gx + gy * gy <= detail_range_m_ * detail_range_m_});
   }
   std::sort(order_.begin(), order_.end());
   return static_cast<int>(order_.size());
@@ -203,24 +232,26 @@ std::size_t GpuScene::draw_tiles(Part part) {
   counts_.clear();
   offsets_.clear();
   std::size_t indices = 0;
-  for (const auto& [d, i] : order_) {
-    const TileRange& t = tiles_[i];
+  for (const Culled& c : order_) {
+    const TileRange& t = tiles_[c.tile];
     std::uint32_t first = t.first, count = 0;
     switch (part) {
       case Part::kCasters:
         count = t.casters;
         break;
       case Part::kStructures:
-        count = t.solids;
+        count = c.detailed ? t.solids : t.coarse;
         break;
       case Part::kSidewalks:
         first += t.solids;
         count = t.sidewalks;
         break;
-      case Part::kFlat:
-        first += t.solids + t.sidewalks;
-        count = t.total - t.solids - t.sidewalks;
+      case Part::kFlat: {
+        const std::uint32_t skip = c.detailed ? 0 : t.paint;
+        first += t.solids + t.sidewalks + skip;
+        count = t.total - t.solids - t.sidewalks - skip;
         break;
+      }
     }
     if (count == 0) continue;
     indices += count;
@@ -241,15 +272,44 @@ void GpuScene::draw_signs() const {
 }
 
 std::size_t GpuScene::draw_vehicles(std::size_t pass) const {
-  const auto [first, count] = pass_instances_[pass];
-  if (count == 0) return 0;
+  const PassInstances& p = pass_instances_[pass];
+  std::size_t triangles = 0;
   glBindVertexArray(car_vao_.get());
-  // OpenGL 3.3 has no base instance: the pass's range is selected by the attribute offsets.
-  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
-  set_instance_attributes(first * sizeof(VehicleInstance));
+  const std::pair<GLsizei, GLsizei> draws[2] = {{p.near, car_indices_},
+                                                {p.far, distant_car_indices_}};
+  std::size_t first = p.first;
+  for (const auto& [count, indices] : draws) {
+    if (count > 0) {
+      // OpenGL 3.3 has no base instance: the range is selected by the attribute offsets.
+      glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
+      set_instance_attributes(first * sizeof(VehicleInstance));
+      glBindBuffer(GL_ARRAY_BUFFER, 0);
+      glDrawElementsInstanced(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr, count);
+      triangles += static_cast<std::size_t>(indices) / 3 * static_cast<std::size_t>(count);
+    }
+    first += static_cast<std::size_t>(count);
+  }
+  return triangles;
+}
+
+void GpuScene::set_vehicle_shadows(const std::vector<world::VehicleSnapshot>& vehicles, int skip_id,
+                                   const std::array<float, 3>& sun_direction) {
+  shadow_xyz_.clear();
+  append_vehicle_shadows(vehicles, skip_id, sun_direction, shadow_xyz_);
+  shadow_vertices_ = static_cast<GLsizei>(shadow_xyz_.size() / 3);
+  if (shadow_vertices_ == 0) return;
+  glBindBuffer(GL_ARRAY_BUFFER, car_shadow_vbo_.get());
+  // Orphaned, so frames still being drawn keep their copy.
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(shadow_xyz_.size() * sizeof(float)),
+               shadow_xyz_.data(), GL_STREAM_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  glDrawElementsInstanced(GL_TRIANGLES, car_indices_, GL_UNSIGNED_INT, nullptr, count);
-  return static_cast<std::size_t>(car_indices_) / 3 * static_cast<std::size_t>(count);
+}
+
+std::size_t GpuScene::draw_vehicle_shadows() const {
+  if (shadow_vertices_ == 0) return 0;
+  glBindVertexArray(car_shadow_vao_.get());
+  glDrawArrays(GL_TRIANGLES, 0, shadow_vertices_);
+  return static_cast<std::size_t>(shadow_vertices_) / 3;
 }
 
 void GpuScene::bind_textures() const {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <optional>
 #include <utility>
@@ -19,12 +20,35 @@ namespace e2e::render {
 
 namespace {
 
-// The shadow map is centred this share of its extent ahead of the ego, where the cameras look.
-constexpr double kShadowLead = 0.3;
-
 struct Viewport {
   int x = 0, width = 0, height = 0;
 };
+
+// The sky's first grid row (kSkyRows: none) with a vertex above the horizon. Below it the sky
+// shader gives the haze colour alone (no clouds, no glow there), which the clear colour is, so the
+// rows under the horizon, about half of a level camera's grid, are not drawn.
+int first_sky_row(const CameraView& view) {
+  const Eigen::Matrix4d inverse = view.view_projection().inverse();
+  for (int row = 0; row < kSkyRows; ++row) {
+    const double y = 2.0 * (row + 1) / kSkyRows - 1.0;  // the row's upper edge
+    for (int col = 0; col <= kSkyColumns; ++col) {
+      const Eigen::Vector4d far = inverse * Eigen::Vector4d(2.0 * col / kSkyColumns - 1.0, y, 1, 1);
+      if (far.z() / far.w() > view.position.z()) return row;
+    }
+  }
+  return kSkyRows;
+}
+
+// The sky shader's colour under the horizon: the haze, through to_display of scene_shaders.cpp.
+std::array<float, 3> haze_display_colour(const WeatherLook& look) {
+  std::array<float, 3> out{};
+  const float linear[3] = {look.fog_color[0], look.fog_color[1], look.fog_color[2]};
+  for (int i = 0; i < 3; ++i) {
+    const float c = linear[i] * look.exposure;
+    out[static_cast<std::size_t>(i)] = std::sqrt(c * (1.0f + 0.25f * c) / (1.0f + c));
+  }
+  return out;
+}
 
 const world::VehicleSnapshot& find_vehicle(const world::WorldSnapshot& s, int id) {
   for (const world::VehicleSnapshot& v : s.vehicles) {
@@ -56,13 +80,14 @@ void copy_rgba_to_rgb(const std::uint8_t* rgba, std::size_t row_bytes, const Vie
 struct GlState {
   GlState(const SceneMeshes& meshes, const RendererOptions& options, int target_width,
           int target_height, bool software)
-      : scene(meshes),
+      : scene(meshes, options.detail_range_m),
         ring(Renderer::kMaxFramesInFlight, target_width, target_height, software),
+        shadow(options.shadow_map_size > 0
+                   ? shadow_map_size_for(scene.bounds(), options.shadow_texel_m,
+                                         options.shadow_map_size)
+                   : 1),
         uniforms(make_buffer()),
         empty_vao(make_vertex_array()) {
-    for (int i = 0; i <= Renderer::kMaxFramesInFlight; ++i) {
-      shadows.emplace_back(std::max(1, options.shadow_map_size), options.shadow_extent_m);
-    }
     GLint align = 256;
     glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &align);
     camera_stride = (sizeof(CameraBlock) + static_cast<std::size_t>(align) - 1) /
@@ -73,11 +98,11 @@ struct GlState {
 
   ScenePrograms programs;
   GpuScene scene;
-  // One shadow map per frame slot and one for render_view: a frame in flight still samples its
-  // own while the next is drawn (on llvmpipe, drawing into a texture that a queued frame reads
-  // would wait for that frame).
-  std::vector<ShadowMap> shadows;
   FrameRing ring;
+  ShadowMap shadow;  // of the town's static solids
+  // The sun direction `shadow` was drawn for; none yet.
+  std::optional<std::array<float, 3>> shadow_sun;
+  Eigen::Matrix4d shadow_light = Eigen::Matrix4d::Identity();
   GlBuffer uniforms;
   GlVertexArray empty_vao;  // the sky's grid has no attributes
   std::size_t camera_stride = 0, frame_bytes = 0;
@@ -93,8 +118,9 @@ struct Renderer::Impl {
     require(!options.cameras.empty(), "renderer: the camera rig is empty");
     require(options.shadow_map_size >= 0 && options.shadow_map_size <= 8192,
             "renderer: shadow_map_size must be in 0..8192");
-    require(options.shadow_extent_m > 0, "renderer: shadow_extent_m must be positive");
+    require(options.shadow_texel_m > 0, "renderer: shadow_texel_m must be positive");
     require(options.tile_size_m >= 4.0f, "renderer: tile_size_m must be at least 4");
+    require(options.detail_range_m >= 0, "renderer: detail_range_m must not be negative");
     require(network.traffic_lights().size() <= static_cast<std::size_t>(kMaxLights),
             "renderer: more than " + std::to_string(kMaxLights) + " traffic lights");
     int width = 0, height = 0;
@@ -116,38 +142,66 @@ struct Renderer::Impl {
     gl.reset();
   }
 
+  // Draws the town's shadow map for the current sun unless it is drawn already: all static
+  // casters, once per sun direction (a weather change).
+  void ensure_shadow_map() {
+    GlState& g = *gl;
+    if (g.shadow_sun && *g.shadow_sun == look.sun_direction) return;
+    g.shadow_light = ShadowMap::light_view_projection(look.sun_direction, g.scene.bounds());
+    const CameraBlock sun = make_camera_block(g.shadow_light, Eigen::Vector3d::Zero(), 1e6);
+    glBindBuffer(GL_UNIFORM_BUFFER, g.uniforms.get());
+    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(sizeof sun), &sun, GL_STREAM_DRAW);
+    glBindBufferRange(GL_UNIFORM_BUFFER, kCameraBlock, g.uniforms.get(), 0,
+                      static_cast<GLsizeiptr>(sizeof sun));
+    g.shadow.bind_for_writing();
+    glViewport(0, 0, g.shadow.size(), g.shadow.size());
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.5f, 2.0f);
+    glUseProgram(g.programs.depth_statics.get());
+    g.scene.cull_tiles(Frustum(g.shadow_light), Eigen::Vector3d::Zero());
+    g.scene.draw_tiles(GpuScene::Part::kCasters);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glUseProgram(0);
+    glBindVertexArray(0);
+    g.shadow_sun = look.sun_direction;
+  }
+
   // Draws the cameras of `views` into `target` side by side; the vehicle with id `skip_id` (the
   // one the cameras ride on, -1: none) is left out.
   void draw(const std::vector<CameraView>& views, const std::vector<Viewport>& vps,
-            const world::WorldSnapshot& snapshot, const world::VehicleSnapshot& carrier,
-            int skip_id, const RenderTarget& target, const ShadowMap& shadow) {
+            const world::WorldSnapshot& snapshot, int skip_id, const RenderTarget& target) {
     GlState& g = *gl;
     const bool shadows = options.shadow_map_size > 0 && look.shadow_strength > 0;
-    const Eigen::Matrix3d body = rotation_of(carrier.pose);
-    const Eigen::Vector3d origin(carrier.pose.position.x, carrier.pose.position.y,
-                                 carrier.pose.position.z);
-    const Eigen::Vector3d focus =
-        origin + kShadowLead * options.shadow_extent_m * body.col(0).normalized();
-    const Eigen::Matrix4d light = shadow.light_view_projection(look.sun_direction, focus);
+    if (shadows) ensure_shadow_map();
     frustums.clear();
-    for (const CameraView& v : views) frustums.emplace_back(v.view_projection());
-    frustums.emplace_back(light);  // the sun's pass last
-    g.scene.set_vehicles(snapshot.vehicles, skip_id, frustums);
+    eyes.clear();
+    for (const CameraView& v : views) {
+      frustums.emplace_back(v.view_projection());
+      eyes.push_back(v.position);
+    }
+    g.scene.set_vehicles(snapshot.vehicles, skip_id, frustums, eyes);
+    if (shadows) {
+      g.scene.set_vehicle_shadows(snapshot.vehicles, skip_id, look.sun_direction);
+    }
 
-    FrameBlock frame = make_frame_block(look, ShadowMap::texture_matrix(light),
+    FrameBlock frame = make_frame_block(look, ShadowMap::texture_matrix(g.shadow_light),
                                         shadows ? look.shadow_strength : 0.0f);
     pack_light_states(snapshot.lights, frame);
-    const std::size_t slots = views.size() + 1;  // the last is the sun's
-    g.staging.assign(g.frame_bytes + slots * g.camera_stride, 0);
+    g.staging.assign(g.frame_bytes + views.size() * g.camera_stride, 0);
     std::memcpy(g.staging.data(), &frame, sizeof frame);
     for (std::size_t i = 0; i < views.size(); ++i) {
       const CameraBlock cb =
           make_camera_block(views[i].view_projection(), views[i].position, views[i].far_m);
       std::memcpy(g.staging.data() + g.frame_bytes + i * g.camera_stride, &cb, sizeof cb);
     }
-    const CameraBlock sun = make_camera_block(light, focus, 1e6);
-    std::memcpy(g.staging.data() + g.frame_bytes + views.size() * g.camera_stride, &sun,
-                sizeof sun);
     glBindBuffer(GL_UNIFORM_BUFFER, g.uniforms.get());
     // Orphaned each frame: frames in flight keep reading their own copy.
     glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(g.staging.size()), g.staging.data(),
@@ -169,30 +223,15 @@ struct Renderer::Impl {
     stats.tiles_drawn = 0;
     stats.triangles_drawn = 0;
 
-    if (shadows) {
-      shadow.bind_for_writing();
-      glViewport(0, 0, shadow.size(), shadow.size());
-      glDisable(GL_SCISSOR_TEST);
-      glClear(GL_DEPTH_BUFFER_BIT);
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(1.5f, 2.0f);
-      bind_camera(views.size());
-      glUseProgram(g.programs.depth_statics.get());
-      stats.tiles_drawn += g.scene.cull_tiles(frustums.back(), focus);
-      stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kCasters);
-      glUseProgram(g.programs.depth_vehicles.get());
-      stats.triangles_drawn += g.scene.draw_vehicles(views.size());
-      glDisable(GL_POLYGON_OFFSET_FILL);
-    }
-
     target.bind();
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, target.width(), target.height());
-    glClearColor(0, 0, 0, 1);
+    const std::array<float, 3> haze = haze_display_colour(look);
+    glClearColor(haze[0], haze[1], haze[2], 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_SCISSOR_TEST);
     glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-    glBindTexture(GL_TEXTURE_2D, shadow.texture());
+    glBindTexture(GL_TEXTURE_2D, g.shadow.texture());
     g.scene.bind_textures();
     for (std::size_t i = 0; i < views.size(); ++i) {
       const Viewport& vp = vps[i];
@@ -212,12 +251,28 @@ struct Renderer::Impl {
       stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kSidewalks);
       glUseProgram(wet ? g.programs.wet_ground.get() : g.programs.ground.get());
       stats.triangles_drawn += g.scene.draw_tiles(GpuScene::Part::kFlat);
+      if (shadows) {
+        // Over the ground just drawn, not written to depth; multiplied onto it.
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_DST_COLOR, GL_ZERO);
+        glUseProgram(g.programs.vehicle_shadows.get());
+        stats.triangles_drawn += g.scene.draw_vehicle_shadows();
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(GL_LESS);
+      }
       // The sky last, only where nothing was drawn.
       glDepthFunc(GL_LEQUAL);
       glDepthMask(GL_FALSE);
       glUseProgram(g.programs.sky.get());
       glBindVertexArray(g.empty_vao.get());
-      glDrawArrays(GL_TRIANGLES, 0, kSkyVertices);
+      const int sky_row = first_sky_row(views[i]);
+      if (sky_row < kSkyRows) {
+        glDrawArrays(GL_TRIANGLES, sky_row * kSkyRowVertices,
+                     kSkyVertices - sky_row * kSkyRowVertices);
+      }
       glDepthMask(GL_TRUE);
       glDepthFunc(GL_LESS);
     }
@@ -232,6 +287,7 @@ struct Renderer::Impl {
   // Of the frame being drawn, kept to reuse their storage.
   std::vector<CameraView> rig_views;
   std::vector<Frustum> frustums;
+  std::vector<Eigen::Vector3d> eyes;
   WeatherLook look;
   RenderStats stats;
   std::optional<GlState> gl;  // last: destroyed first, with the context current
@@ -272,8 +328,7 @@ void Renderer::begin_frame(const world::WorldSnapshot& snapshot) {
   for (const CameraSpec& c : m.options.cameras) m.rig_views.push_back(place_camera(c, ego.pose));
   EglContext::Current current(m.context);
   const RenderTarget& target = m.gl->ring.next_target();
-  m.draw(m.rig_views, m.viewports, snapshot, ego, ego.id, target,
-         m.gl->shadows[m.gl->ring.next_slot()]);
+  m.draw(m.rig_views, m.viewports, snapshot, ego.id, target);
   m.gl->ring.submit();
 }
 
@@ -323,8 +378,7 @@ void Renderer::render_view(const CameraSpec& camera, const world::WorldSnapshot&
     g.view_target.emplace(camera.width, camera.height);
   }
   const Viewport vp{0, camera.width, camera.height};
-  m.draw({place_camera(camera, carrier.pose)}, {vp}, snapshot, carrier, -1, *g.view_target,
-         g.shadows.back());
+  m.draw({place_camera(camera, carrier.pose)}, {vp}, snapshot, -1, *g.view_target);
   g.staging.resize(static_cast<std::size_t>(camera.width) * camera.height * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, g.view_target->framebuffer());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);

@@ -44,12 +44,16 @@ namespace e2e::render {
 
 struct RendererOptions {
   std::vector<CameraSpec> cameras = paper_camera_rig();
-  // Sun shadows: a square map of this many texels over this many metres around the ego; size 0
-  // turns shadows off.
-  int shadow_map_size = 512;
-  double shadow_extent_m = 72.0;
+  // Sun shadows: one map of the whole town (shadow_map.hpp), `shadow_texel_m` metres per texel
+  // but at most `shadow_map_size` texels a side; size 0 turns shadows off.
+  int shadow_map_size = 4096;
+  double shadow_texel_m = 0.12;
   // Static geometry is culled per square tile of this size.
   float tile_size_m = 32.0f;
+  // Tiles whose nearest point lies farther than this from a camera draw without what is under a
+  // pixel wide there (posts, poles, trunks, lamps, paint: 0.2 m at 60 m is half a pixel of the
+  // paper's cameras), which saves the rasteriser's per-triangle work where it shows least.
+  double detail_range_m = 60.0;
   EglOptions egl;
 };
 

@@ -27,8 +27,8 @@ ScenePrograms::ScenePrograms()
       signs(scene("signs", SceneProgram::kSigns)),
       depth_statics("shadow (static)", depth_vertex_source(false), depth_fragment_source(), kBlocks,
                     {}),
-      depth_vehicles("shadow (vehicles)", depth_vertex_source(true), depth_fragment_source(),
-                     kBlocks, {}),
+      vehicle_shadows("vehicle shadows", vehicle_shadow_vertex_source(),
+                      vehicle_shadow_fragment_source(), kBlocks, kSamplers),
       sky("sky", sky_vertex_source(), sky_fragment_source(), kBlocks, kSamplers) {}
 
 }  // namespace e2e::render

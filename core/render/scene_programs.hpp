@@ -7,12 +7,13 @@ namespace e2e::render {
 struct ScenePrograms {
   ScenePrograms();
 
-  GlProgram structures;                     // solids of the tiled static mesh
-  GlProgram ground, wet_ground;             // its flat layers, dry and wet
-  GlProgram sidewalks, wet_sidewalks;       // its sidewalks
-  GlProgram vehicles;                       // instanced cars
-  GlProgram signs;                          // textured sign faces
-  GlProgram depth_statics, depth_vehicles;  // the shadow pass
+  GlProgram structures;                // solids of the tiled static mesh
+  GlProgram ground, wet_ground;        // its flat layers, dry and wet
+  GlProgram sidewalks, wet_sidewalks;  // its sidewalks
+  GlProgram vehicles;                  // instanced cars
+  GlProgram signs;                     // textured sign faces
+  GlProgram depth_statics;             // the town's shadow map
+  GlProgram vehicle_shadows;           // vehicles' shadow polygons
   GlProgram sky;
 };
 

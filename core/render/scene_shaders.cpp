@@ -123,7 +123,7 @@ void main() {
   v_mirror = vec4(mirrored, gloss * (0.04 + 0.96 * f2 * f2 * facing));
 #endif
   v_albedo = albedo;
-  v_shadow = (shadow_matrix * vec4(world, 1.0)).xyz - vec3(0.0, 0.0, 0.0015);
+  v_shadow = (shadow_matrix * vec4(world, 1.0)).xyz;  // the matrix holds the depth bias
   v_uv = a_uv;
   // Haze, and a fade into it over the last quarter of the view distance so that nothing pops in.
   v_fog = exp(-dist * ambient_sky.w) * clamp(4.0 - 4.0 * dist / cam_pos.w, 0.0, 1.0);
@@ -206,11 +206,42 @@ const char* kDepthFragment = R"(#version 330 core
 void main() {}
 )";
 
+// Vehicles' shadow polygons (vehicle_shadows.hpp), multiplied onto what the pass drew beneath:
+// the factor takes a lit grey road to the colour it has in the town's shadows, and is 1 where the
+// shadow map already shades the ground, so nothing darkens twice.
+const char* kVehicleShadowVertex = R"(
+layout(location = 0) in vec3 a_position;
+out vec3 v_shadow;
+out vec3 v_factor;
+void main() {
+  vec3 albedo = vec3(0.1);  // about the roads'
+  vec3 sun = sun_color.rgb * max(sun_dir.z, 0.0);
+  float dist = length(cam_pos.xyz - a_position);
+  float fog = exp(-dist * ambient_sky.w) * clamp(4.0 - 4.0 * dist / cam_pos.w, 0.0, 1.0);
+  // As the ground shader shades that grey, lit and in shadow, haze included.
+  vec3 lit = to_display(mix(fog_color.rgb, albedo * (ambient_sky.rgb + sun), fog));
+  vec3 shaded = to_display(mix(fog_color.rgb, albedo * (ambient_sky.rgb + sun * (1.0 - sun_dir.w)), fog));
+  v_factor = shaded / max(lit, vec3(1e-4));
+  v_shadow = (shadow_matrix * vec4(a_position, 1.0)).xyz;
+  gl_Position = view_proj * vec4(a_position, 1.0);
+}
+)";
+
+const char* kVehicleShadowFragment = R"(
+in vec3 v_shadow;
+in vec3 v_factor;
+uniform sampler2DShadow u_shadow;
+out vec4 frag;
+void main() {
+  frag = vec4(mix(vec3(1.0), v_factor, texture(u_shadow, v_shadow)), 1.0);
+}
+)";
+
 const char* kSkyVertex = R"(
 // A grid over the viewport on the far plane. The gradient, the sun's glow, the haze and the cloud
 // colour change slowly across the sky, so they are evaluated per grid vertex; the pixels only look
 // up the clouds and draw the sun's disc.
-const int COLS = 16, ROWS = 10;
+const int COLS = 16, ROWS = 10;  // kSkyColumns, kSkyRows
 out vec3 v_dir;
 out vec3 v_clear;   // sky without clouds, hazed
 out vec3 v_cloud;   // cloud colour, hazed
@@ -301,6 +332,14 @@ std::string depth_vertex_source(bool instanced) {
 
 std::string depth_fragment_source() {
   return kDepthFragment;
+}
+
+std::string vehicle_shadow_vertex_source() {
+  return std::string(kCommon) + kVehicleShadowVertex;
+}
+
+std::string vehicle_shadow_fragment_source() {
+  return std::string(kCommon) + kVehicleShadowFragment;
 }
 
 std::string sky_vertex_source() {

@@ -32,8 +32,15 @@ std::string scene_fragment_source(SceneProgram program);
 // Depth only, for the sun's shadow map.
 std::string depth_vertex_source(bool instanced);
 std::string depth_fragment_source();
-// A grid over the viewport behind everything: kSkyVertices vertices, no attributes.
-inline constexpr int kSkyVertices = 16 * 10 * 6;
+// Vehicles' shadow polygons, blended multiplicatively (vehicle_shadows.hpp).
+std::string vehicle_shadow_vertex_source();
+std::string vehicle_shadow_fragment_source();
+// A grid over the viewport behind everything, kSkyColumns x kSkyRows quads of 6 vertices from the
+// bottom row up, no attributes: rows [r, kSkyRows) are vertices [r * kSkyRowVertices,
+// kSkyVertices).
+inline constexpr int kSkyColumns = 16, kSkyRows = 10;
+inline constexpr int kSkyRowVertices = kSkyColumns * 6;
+inline constexpr int kSkyVertices = kSkyRows * kSkyRowVertices;
 std::string sky_vertex_source();
 std::string sky_fragment_source();
 

@@ -1,6 +1,7 @@
 #include "core/render/shadow_map.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -10,19 +11,20 @@ namespace e2e::render {
 
 namespace {
 
-// The light looks at the focus from this far along the sun; the depth range covers towers
-// behind and in front of the focus even for a low sun.
-constexpr double kEyeDistanceM = 300.0;
-constexpr double kDepthRangeM = 600.0;
+// Depth along the sun is mapped over at least this range (more when the town needs it), and a
+// surface is lit when it lies less than kDepthBiasM behind the nearest caster: texels of about a
+// tenth of a metre seen at grazing angles would otherwise shadow the faces they were drawn from.
+constexpr double kMinDepthRangeM = 600.0;
+constexpr double kDepthBiasM = 0.9;
 
 }  // namespace
 
-ShadowMap::ShadowMap(int size, double extent_m)
-    : size_(size), extent_m_(extent_m), depth_(make_texture()), framebuffer_(make_framebuffer()) {
+ShadowMap::ShadowMap(int size)
+    : size_(size), depth_(make_texture()), framebuffer_(make_framebuffer()) {
   glBindTexture(GL_TEXTURE_2D, depth_.get());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT,
                GL_UNSIGNED_INT, nullptr);
-  // One comparison per lookup: linear filtering would cost the rasteriser four.
+  // Linear: four comparisons blended, soft edges instead of stairs.
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   // Outside the map everything is lit: the border depth 1 passes every comparison.
@@ -45,43 +47,53 @@ ShadowMap::ShadowMap(int size, double extent_m)
   }
 }
 
-Eigen::Matrix4d ShadowMap::light_view_projection(const std::array<float, 3>& sun,
-                                                 const Eigen::Vector3d& focus) const {
+Eigen::Matrix4d ShadowMap::light_view_projection(const std::array<float, 3>& sun, const Aabb& box) {
   const Eigen::Vector3d back = Eigen::Vector3d(sun[0], sun[1], sun[2]).normalized();
   // The map's up is world z unless the sun stands (nearly) overhead.
   const Eigen::Vector3d up_hint =
       std::abs(back.z()) < 0.99 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d right = up_hint.cross(back).normalized();
   const Eigen::Vector3d up = back.cross(right);
-  // Snap the focus to texel steps across the map.
-  const double texel = extent_m_ / size_;
-  Eigen::Vector3d snapped = focus;
-  const double r = std::round(right.dot(focus) / texel) * texel - right.dot(focus);
-  const double u = std::round(up.dot(focus) / texel) * texel - up.dot(focus);
-  snapped += r * right + u * up;
-  const Eigen::Vector3d eye = snapped + kEyeDistanceM * back;
-  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
-  view.row(0).head<3>() = right.transpose();
-  view.row(1).head<3>() = up.transpose();
-  view.row(2).head<3>() = back.transpose();
-  view(0, 3) = -right.dot(eye);
-  view(1, 3) = -up.dot(eye);
-  view(2, 3) = -back.dot(eye);
-  const double half = 0.5 * extent_m_;
-  Eigen::Matrix4d ortho = Eigen::Matrix4d::Identity();
-  ortho(0, 0) = 1.0 / half;
-  ortho(1, 1) = 1.0 / half;
-  // Eye-space z from -0 (at the eye) to -kDepthRangeM maps to [-1, 1].
-  ortho(2, 2) = -2.0 / kDepthRangeM;
-  ortho(2, 3) = -1.0;
-  return ortho * view;
+  // The box's corners in the light's frame (origin at the world's).
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d p((c & 1) ? box.max[0] : box.min[0], (c & 2) ? box.max[1] : box.min[1],
+                            (c & 4) ? box.max[2] : box.min[2]);
+    const Eigen::Vector3d l(right.dot(p), up.dot(p), back.dot(p));
+    lo = lo.cwiseMin(l);
+    hi = hi.cwiseMax(l);
+  }
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  const Eigen::Vector3d half = (0.5 * (hi - lo)).cwiseMax(Eigen::Vector3d::Constant(0.5)) +
+                               Eigen::Vector3d::Constant(1.0);  // a metre's margin
+  const double depth_half = std::max(half.z(), 0.5 * kMinDepthRangeM);
+  // Light-frame x, y to [-1, 1]; depth: nearest to the sun (largest back.p) to -1.
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.row(0).head<3>() = right.transpose() / half.x();
+  m(0, 3) = -centre.x() / half.x();
+  m.row(1).head<3>() = up.transpose() / half.y();
+  m(1, 3) = -centre.y() / half.y();
+  m.row(2).head<3>() = -back.transpose() / depth_half;
+  m(2, 3) = centre.z() / depth_half;
+  return m;
 }
 
 Eigen::Matrix4d ShadowMap::texture_matrix(const Eigen::Matrix4d& light_view_projection) {
   Eigen::Matrix4d bias = Eigen::Matrix4d::Identity();
   bias.topLeftCorner<3, 3>() *= 0.5;
   bias.topRightCorner<3, 1>().setConstant(0.5);
+  // The depth bias in metres: clip z spans 2 / row 2's scale metres, texture depth 1.
+  const double metres_per_unit = 1.0 / light_view_projection.row(2).head<3>().norm() * 2.0;
+  bias(2, 3) -= kDepthBiasM / metres_per_unit;
   return bias * light_view_projection;
+}
+
+int shadow_map_size_for(const Aabb& box, double texel_m, int max_size) {
+  if (box.empty() || texel_m <= 0) return std::max(1, std::min(max_size, 64));
+  const double diagonal =
+      std::hypot(double(box.max[0] - box.min[0]), double(box.max[1] - box.min[1]));
+  const double wanted = std::ceil((diagonal + 2.0) / texel_m);
+  return static_cast<int>(std::clamp(wanted, 64.0, static_cast<double>(std::max(1, max_size))));
 }
 
 void ShadowMap::bind_for_writing() const {

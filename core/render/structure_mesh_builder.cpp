@@ -115,7 +115,7 @@ void add_pole(const map::RoadNetwork& network, const world::Cylinder& c, TiledMe
       }
     }
   }
-  out.add(m, Layer::kCaster);
+  out.add(m, Layer::kThinCaster);
 }
 
 void add_lamps(const world::LightHead& head, const world::Box& housing, TiledMeshBuilder& out) {
@@ -137,10 +137,11 @@ void add_lamps(const world::LightHead& head, const world::Box& housing, TiledMes
 // A trunk and a crown of two six-sided rings (a rounded spindle), smooth-shaded.
 void add_tree(const Tree& t, TiledMeshBuilder& out) {
   static constexpr Rgb8 kGreens[4] = {{62, 96, 42}, {74, 110, 48}, {52, 84, 40}, {86, 112, 52}};
-  MeshData m;
+  MeshData trunk, m;
   const float x = static_cast<float>(t.x), y = static_cast<float>(t.y);
-  add_prism(m, x, y, 0.0f, static_cast<float>(t.trunk_height + 0.5), 0.16f, 5, {88, 70, 52},
+  add_prism(trunk, x, y, 0.0f, static_cast<float>(t.trunk_height + 0.5), 0.16f, 5, {88, 70, 52},
             Surface::kMatte);
+  out.add(trunk, Layer::kThinCaster);
   const Rgb8 green = kGreens[t.shade & 3];
   const float r = static_cast<float>(t.crown_radius);
   const float z0 = static_cast<float>(t.trunk_height);

@@ -60,23 +60,24 @@ void add_lane_surface(const map::Lane& lane, const world::Extrusion& e, TiledMes
     prev_l = l;
     prev_r = r;
   }
+  out.add(m, sidewalk ? Layer::kSidewalk : Layer::kRoad);
   if (sidewalk && e.height > 0) {
     // The curb on the road side (left border) and the ends. The outer edge faces away from every
-    // street, so it is left out.
+    // street, so it is left out. A curb is a thin solid: a few centimetres of shadow, under a
+    // pixel high from afar.
+    MeshData curbs;
     const Rgb8 curb = lighter(rgb, 22);
     const float z0 = static_cast<float>(e.base_z);
     for (std::size_t i = 1; i < keep.size(); ++i) {
-      wall(m, lane.samples[keep[i]].left, lane.samples[keep[i - 1]].left, z0, z, curb,
+      wall(curbs, lane.samples[keep[i]].left, lane.samples[keep[i - 1]].left, z0, z, curb,
            Surface::kMatte);
     }
     const map::LanePoint& first = lane.samples[keep.front()];
     const map::LanePoint& last = lane.samples[keep.back()];
-    wall(m, first.left, first.right, z0, z, curb, Surface::kMatte);
-    wall(m, last.right, last.left, z0, z, curb, Surface::kMatte);
+    wall(curbs, first.left, first.right, z0, z, curb, Surface::kMatte);
+    wall(curbs, last.right, last.left, z0, z, curb, Surface::kMatte);
+    out.add(curbs, Layer::kThinCaster);
   }
-  // Raised sidewalks are solids that shade the road beside them only a little; not worth the
-  // shadow pass.
-  out.add(m, sidewalk ? Layer::kSidewalk : Layer::kRoad);
 }
 
 void add_junction_surface(const map::JunctionInfo& j, Rgb8 rgb, TiledMeshBuilder& out) {

@@ -55,9 +55,11 @@ MergedMesh TiledMeshBuilder::merge() const {
     const auto count = [&tile](Layer l) {
       return static_cast<std::uint32_t>(tile.layers[static_cast<std::size_t>(l)].indices.size());
     };
-    range.casters = count(Layer::kCaster);
+    range.coarse = count(Layer::kCaster);
+    range.casters = range.coarse + count(Layer::kThinCaster);
     range.solids = range.casters + count(Layer::kDetail);
     range.sidewalks = count(Layer::kSidewalk);
+    range.paint = count(Layer::kPaint);
     range.total = static_cast<std::uint32_t>(m.indices.size()) - range.first;
     if (range.total > 0) m.tiles.push_back(range);
   }

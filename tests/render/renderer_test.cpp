@@ -170,6 +170,95 @@ TEST_F(RendererTest, VehicleAheadCoversTheImageCentre) {
   EXPECT_GT(body[1], body[0] + 40) << body[0] << "," << body[1] << "," << body[2];
 }
 
+// Seen from straight above, a car darkens the road beside it on the side away from the sun (the
+// town's shadow map has no vehicles: their shadows are drawn per frame), never on the sun's side,
+// and casts nothing under clouds.
+TEST_F(RendererTest, VehicleCastsASunShadowAwayFromTheSun) {
+  CameraSpec top;
+  top.x = 0;
+  top.z = 14;
+  top.width = 96;
+  top.height = 96;
+  top.fov_deg = 60;
+  top.pitch_deg = -90;
+  const map::RoadNetwork& n = *network_;
+  // Pixels of the image that the car made darker by a fifth, outside the car's own outline: on
+  // the side of the car away from the sun and on the sun's side.
+  const auto shadow_pixels = [&](map::LaneId lane, const std::array<float, 3>& sun) {
+    world::WorldSnapshot empty;
+    empty.vehicles.push_back(vehicle_on_lane(n, lane, 15.0, 0, {200, 200, 200}));
+    empty.vehicles[0].dimensions = {0.01, 0.01, 0.01};  // the camera's carrier: out of sight
+    world::WorldSnapshot with_car = empty;
+    with_car.vehicles.push_back(vehicle_on_lane(n, lane, 15.0, 4, {30, 30, 200}));
+    Image a(96 * 96 * 3), b(96 * 96 * 3);
+    renderer_->render_view(top, empty, a, 0);
+    renderer_->render_view(top, with_car, b, 0);
+    const CameraView view = place_camera(top, empty.vehicles[0].pose);
+    const auto& p = with_car.vehicles[1].pose.position;
+    const auto centre = view.project({p.x, p.y, 0});
+    // The car's outline in the image: its box's corners projected, a pixel's margin around.
+    const Eigen::Matrix3d body = rotation_of(with_car.vehicles[1].pose);
+    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner =
+          Eigen::Vector3d(p.x, p.y, 0) +
+          body * Eigen::Vector3d((c & 1) ? 2.3 : -2.3, (c & 2) ? 0.95 : -0.95, (c & 4) ? 1.5 : 0);
+      const auto q = view.project(corner);
+      lo = lo.cwiseMin(*q - Eigen::Vector2d(1.5, 1.5));
+      hi = hi.cwiseMax(*q + Eigen::Vector2d(1.5, 1.5));
+    }
+    const auto towards =
+        view.project({p.x + static_cast<double>(sun[0]), p.y + static_cast<double>(sun[1]), 0});
+    std::array<int, 2> count{0, 0};  // away, towards the sun
+    for (int row = 0; row < 96; ++row) {
+      for (int col = 0; col < 96; ++col) {
+        const auto before = pixel(a, 96, col, row), after = pixel(b, 96, col, row);
+        if (col >= lo.x() && col <= hi.x() && row >= lo.y() && row <= hi.y()) continue;
+        const int sb = before[0] + before[1] + before[2], sa = after[0] + after[1] + after[2];
+        if (sa * 5 > sb * 4) continue;
+        const Eigen::Vector2d d(col - centre->x(), row - centre->y());
+        const Eigen::Vector2d s(towards->x() - centre->x(), towards->y() - centre->y());
+        ++count[d.dot(s) > 0 ? 1 : 0];
+      }
+    }
+    return count;
+  };
+  int lanes = 0, shaded = 0;
+  for (map::LaneId lane = 0; lane < static_cast<map::LaneId>(n.lanes().size()) && lanes < 6;
+       lane += 3) {
+    if (n.lane(lane).length < 30) continue;
+    ++lanes;
+    const auto [away, sunward] = shadow_pixels(lane, renderer_->weather().sun_direction);
+    EXPECT_LE(sunward, 3) << "lane " << lane;
+    shaded += away >= 25;  // the shadow beside a car at noon: about 100 pixels on open road
+  }
+  EXPECT_GE(shaded, lanes / 2) << "of " << lanes << " lanes";
+  renderer_->set_weather(world::weather_by_name("CloudyNoon"));
+  const auto [away, sunward] = shadow_pixels(0, renderer_->weather().sun_direction);
+  EXPECT_EQ(away + sunward, 0);
+}
+
+// Tiles beyond detail_range_m draw without thin casters, lamps and paint: fewer triangles, and
+// the near street looks the same.
+TEST_F(RendererTest, DistantTilesDrawWithoutTheirThinDetail) {
+  RendererOptions all;
+  all.cameras = small_rig();
+  all.detail_range_m = 1e6;
+  Renderer everything(*network_, *scene_, all);
+  everything.set_weather(world::weather_by_name("ClearNoon"));
+  const world::WorldSnapshot s = approach_light(0, 40.0);
+  Frame a(*renderer_), b(everything);
+  renderer_->render(s, a.spans);
+  everything.render(s, b.spans);
+  EXPECT_LT(renderer_->stats().triangles_drawn, everything.stats().triangles_drawn);
+  // The lower half of the centre camera (the street within some 10 m) is the same.
+  const int w = renderer_->cameras()[1].width, h = renderer_->cameras()[1].height;
+  const auto lower = [&](const Image& im) {
+    return Image(im.begin() + static_cast<std::ptrdiff_t>(w * 3 * (h * 3 / 4)), im.end());
+  };
+  EXPECT_EQ(differing_pixels(lower(a.images[1]), lower(b.images[1])), 0u);
+}
+
 TEST_F(RendererTest, SameStateRendersBitIdenticalImages) {
   world::WorldSnapshot s = approach_light(1, 30.0);
   s.vehicles.push_back(s.vehicles[0]);

@@ -172,13 +172,20 @@ TEST_F(Town2Meshes, SceneMeshesCarryLampsAndSignFaces) {
     EXPECT_GE(v.uv[0], 0.0f);
     EXPECT_LE(v.uv[0], 1.0f);
   }
-  std::size_t in_tiles = 0;
+  std::size_t in_tiles = 0, coarse = 0, casters = 0, paint = 0;
   for (const TileRange& t : meshes.tiles.tiles) {
+    EXPECT_LE(t.coarse, t.casters);
     EXPECT_LE(t.casters, t.solids);
-    EXPECT_LE(t.solids, t.total);
+    EXPECT_LE(t.solids + t.sidewalks + t.paint, t.total);
     in_tiles += t.total;
+    coarse += t.coarse;
+    casters += t.casters;
+    paint += t.paint;
   }
   EXPECT_EQ(in_tiles, meshes.tiles.indices.size());
+  // Posts, poles and trunks are thin casters, left out from afar; lane marks are paint.
+  EXPECT_LT(coarse, casters);
+  EXPECT_GT(paint, 0u);
   // Built twice, the meshes are the same.
   const SceneMeshes again = build_scene_meshes(*network_, *scene_, 32.0f);
   EXPECT_EQ(again.tiles.indices, meshes.tiles.indices);
