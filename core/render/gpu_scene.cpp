@@ -132,8 +132,9 @@ GpuScene::GpuScene(const SceneMeshes& meshes, double detail_range_m)
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glBindTexture(GL_TEXTURE_2D, 0);
   for (const TileRange& t : tiles_) {
-    bounds_.grow(t.bounds.min);
-    bounds_.grow(t.bounds.max);
+    if (t.casters == 0) continue;
+    caster_bounds_.grow(t.bounds.min);
+    caster_bounds_.grow(t.bounds.max);
   }
   order_.reserve(tiles_.size());
   counts_.reserve(tiles_.size());

@@ -48,12 +48,14 @@ class GpuScene {
   void bind_textures() const;  // atlas and noise on their units
 
   std::size_t static_triangles() const { return static_indices_ / 3; }
-  const Aabb& bounds() const { return bounds_; }  // of the static mesh
+  // Of the tiles with shadow casters: what the town's shadow map must cover (the ground around
+  // the town has none).
+  const Aabb& caster_bounds() const { return caster_bounds_; }
   std::size_t tile_count() const { return tiles_.size(); }
 
  private:
   std::vector<TileRange> tiles_;
-  Aabb bounds_;
+  Aabb caster_bounds_;
   std::size_t static_indices_ = 0;
   GlVertexArray static_vao_, sign_vao_, car_vao_, car_shadow_vao_;
   GlBuffer static_vbo_, static_ibo_, sign_vbo_, sign_ibo_, car_vbo_, car_ibo_, instance_vbo_,

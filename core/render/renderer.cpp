@@ -83,7 +83,7 @@ struct GlState {
       : scene(meshes, options.detail_range_m),
         ring(Renderer::kMaxFramesInFlight, target_width, target_height, software),
         shadow(options.shadow_map_size > 0
-                   ? shadow_map_size_for(scene.bounds(), options.shadow_texel_m,
+                   ? shadow_map_size_for(scene.caster_bounds(), options.shadow_texel_m,
                                          options.shadow_map_size)
                    : 1),
         uniforms(make_buffer()),
@@ -147,7 +147,7 @@ struct Renderer::Impl {
   void ensure_shadow_map() {
     GlState& g = *gl;
     if (g.shadow_sun && *g.shadow_sun == look.sun_direction) return;
-    g.shadow_light = ShadowMap::light_view_projection(look.sun_direction, g.scene.bounds());
+    g.shadow_light = ShadowMap::light_view_projection(look.sun_direction, g.scene.caster_bounds());
     const CameraBlock sun = make_camera_block(g.shadow_light, Eigen::Vector3d::Zero(), 1e6);
     glBindBuffer(GL_UNIFORM_BUFFER, g.uniforms.get());
     glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(sizeof sun), &sun, GL_STREAM_DRAW);

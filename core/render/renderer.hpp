@@ -47,7 +47,7 @@ struct RendererOptions {
   // Sun shadows: one map of the whole town (shadow_map.hpp), `shadow_texel_m` metres per texel
   // but at most `shadow_map_size` texels a side; size 0 turns shadows off.
   int shadow_map_size = 4096;
-  double shadow_texel_m = 0.12;
+  double shadow_texel_m = 0.15;
   // Static geometry is culled per square tile of this size.
   float tile_size_m = 32.0f;
   // Tiles whose nearest point lies farther than this from a camera draw without what is under a

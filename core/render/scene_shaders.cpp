@@ -182,7 +182,7 @@ void main() {
     albedo *= 1.0 - 0.25 * joint;
   }
 #endif
-  float lit = mix(1.0, texture(u_shadow, v_shadow), sun_dir.w);
+  float lit = mix(1.0, texture(u_shadow, vec3(v_shadow.xy, min(v_shadow.z, 1.0))), sun_dir.w);
   vec3 color = albedo * (v_ambient + v_sun * lit);
 #ifdef GLOSSY
   color = mix(color, v_mirror.rgb, v_mirror.a * gloss);
@@ -233,7 +233,7 @@ in vec3 v_factor;
 uniform sampler2DShadow u_shadow;
 out vec4 frag;
 void main() {
-  frag = vec4(mix(vec3(1.0), v_factor, texture(u_shadow, v_shadow)), 1.0);
+  frag = vec4(mix(vec3(1.0), v_factor, texture(u_shadow, vec3(v_shadow.xy, min(v_shadow.z, 1.0)))), 1.0);
 }
 )";
 
