@@ -24,6 +24,16 @@ struct Viewport {
   int x = 0, width = 0, height = 0;
 };
 
+// Depth tested and written, back faces culled: how solids are drawn.
+void set_solid_state() {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+}
+
 // The sky's first grid row (kSkyRows: none) with a vertex above the horizon. Below it the sky
 // shader gives the haze colour alone (no clouds, no glow there), which the clear colour is, so the
 // rows under the horizon, about half of a level camera's grid, are not drawn.
@@ -156,12 +166,7 @@ struct Renderer::Impl {
     g.shadow.bind_for_writing();
     glViewport(0, 0, g.shadow.size(), g.shadow.size());
     glDisable(GL_SCISSOR_TEST);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
+    set_solid_state();
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 2.0f);
@@ -214,12 +219,7 @@ struct Renderer::Impl {
                         static_cast<GLsizeiptr>(sizeof(CameraBlock)));
     };
 
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
+    set_solid_state();
     stats.tiles_drawn = 0;
     stats.triangles_drawn = 0;
 

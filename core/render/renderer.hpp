@@ -60,7 +60,8 @@ struct RendererOptions {
 struct RenderStats {
   std::size_t static_triangles = 0;  // of the whole town
   std::size_t tiles = 0;
-  // In the last frame, over all cameras and the shadow pass:
+  // In the last frame, over all its cameras (the town's shadow map, drawn once per sun direction,
+  // is not counted):
   int tiles_drawn = 0;
   std::size_t triangles_drawn = 0;
 };

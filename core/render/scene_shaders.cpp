@@ -29,6 +29,11 @@ vec3 to_display(vec3 c) {
   c *= ambient_ground.w;
   return sqrt(c * (1.0 + 0.25 * c) / (1.0 + c));
 }
+// How much of a surface `dist` metres away shows through the haze (1: all), with a fade into the
+// haze over the last quarter of the view distance so that nothing pops in.
+float visibility(float dist) {
+  return exp(-dist * ambient_sky.w) * clamp(4.0 - 4.0 * dist / cam_pos.w, 0.0, 1.0);
+}
 const int S_MATTE = 0, S_ROAD = 1, S_MARK = 2, S_SIDEWALK = 3, S_BRICK = 4, S_PLASTER = 5,
           S_GLASS_FACADE = 6, S_ROOF = 7, S_LAMP = 8, S_PAINT = 9, S_CAR_GLASS = 10,
           S_CAR_LIGHT = 11;
@@ -125,8 +130,7 @@ void main() {
   v_albedo = albedo;
   v_shadow = (shadow_matrix * vec4(world, 1.0)).xyz;  // the matrix holds the depth bias
   v_uv = a_uv;
-  // Haze, and a fade into it over the last quarter of the view distance so that nothing pops in.
-  v_fog = exp(-dist * ambient_sky.w) * clamp(4.0 - 4.0 * dist / cam_pos.w, 0.0, 1.0);
+  v_fog = visibility(dist);
   v_surface = surface;
   gl_Position = view_proj * vec4(world, 1.0);
 }
@@ -216,8 +220,7 @@ out vec3 v_factor;
 void main() {
   vec3 albedo = vec3(0.1);  // about the roads'
   vec3 sun = sun_color.rgb * max(sun_dir.z, 0.0);
-  float dist = length(cam_pos.xyz - a_position);
-  float fog = exp(-dist * ambient_sky.w) * clamp(4.0 - 4.0 * dist / cam_pos.w, 0.0, 1.0);
+  float fog = visibility(length(cam_pos.xyz - a_position));
   // As the ground shader shades that grey, lit and in shadow, haze included.
   vec3 lit = to_display(mix(fog_color.rgb, albedo * (ambient_sky.rgb + sun), fog));
   vec3 shaded = to_display(mix(fog_color.rgb, albedo * (ambient_sky.rgb + sun * (1.0 - sun_dir.w)), fog));

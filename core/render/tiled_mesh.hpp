@@ -2,7 +2,7 @@
 // Static geometry split into square ground tiles so that each camera draws only the tiles its
 // frustum meets. Every triangle goes to the tile of its centroid; a tile's bounding box covers its
 // triangles. In the merged buffers each tile's indices are contiguous: shadow casters first
-// (those seen from afar, then the thin ones), so the shadow pass draws just that prefix, then
+// (those seen from afar, then the thin ones), so the town's shadow map draws just that prefix, then
 // the details, then the flat layers from the top down (sidewalks, paint, roads, the ground), so
 // that early depth testing rejects what lies beneath instead of shading it twice. Sidewalks come
 // apart from the rest because they have a program of their own. What is under a pixel wide from

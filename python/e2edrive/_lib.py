@@ -20,9 +20,9 @@ def _candidates():
 
 
 def _tune_llvmpipe():
-    """Mesa's llvmpipe lets a context hold only two scenes at once; with a rasteriser thread per
-    core the cameras of one frame wait for the shadow pass of the last. Twice as many threads as
-    cores keeps the cores busy (docs/RENDER.md). Only a default: a user's LP_NUM_THREADS wins, and
+    """Mesa's llvmpipe bins a frame's triangles on the calling thread and shades them on its
+    rasteriser threads; with twice as many of those as cores the shading keeps both cores busy
+    while a thread waits (docs/RENDER.md). Only a default: a user's LP_NUM_THREADS wins, and
     llvmpipe's output does not depend on its thread count."""
     os.environ.setdefault('LP_NUM_THREADS', str(2 * (os.cpu_count() or 1)))
 
