@@ -3,7 +3,10 @@ the paper's three cameras (300 x 180 by default) on the ego while the expert dri
 traffic vehicles, one world on one thread. Readback overlaps the simulation: frame t is begun,
 the world steps to t + 1 while the rasteriser draws, frame t + 1 is begun, then frame t is
 finished (--sync: each frame is begun and finished right after its step instead). The clock runs
-over the frames only; an episode that ends is reset outside it."""
+over the frames only; an episode that ends is reset outside it. Per frame, begin_ms and finish_ms
+are the wall time of the two calls, caller_cpu_ms the calling thread's CPU time in them (on
+llvmpipe: transforming and binning the triangles, then copying the pixels out) and cpu_ms the
+whole process's (the rasteriser threads too)."""
 import json
 import time
 
@@ -43,26 +46,35 @@ def measure(town='town2', vehicles=15, frames=400, width=300, height=180, weathe
         count, h, wd = w.camera_layout()
         frame = np.zeros((count, h, wd, 3), dtype=np.uint8)
         device = w.render_device()
-        elapsed, done, resets = 0.0, 0, 0
+        elapsed, cpu, done, resets = 0.0, 0.0, 0, 0
+        calls = {'begin': [0.0, 0.0], 'finish': [0.0, 0.0]}  # wall, caller CPU
+
+        def timed(name, fn, *a):
+            w0, c0 = time.perf_counter(), time.thread_time()
+            fn(*a)
+            calls[name][0] += time.perf_counter() - w0
+            calls[name][1] += time.thread_time() - c0
+
         while done < frames:
-            t0 = time.perf_counter()
+            t0, p0 = time.perf_counter(), time.process_time()
             n = 0
             if sync:
                 while n < frames - done and not w.done:
                     w.step_expert()
-                    w.render_begin()
-                    w.render_finish(frame)
+                    timed('begin', w.render_begin)
+                    timed('finish', w.render_finish, frame)
                     n += 1
             else:
-                w.render_begin()
+                timed('begin', w.render_begin)
                 while n + 1 < frames - done and not w.done:
                     w.step_expert()
-                    w.render_begin()
-                    w.render_finish(frame)
+                    timed('begin', w.render_begin)
+                    timed('finish', w.render_finish, frame)
                     n += 1
-                w.render_finish(frame)  # the last begun frame, an observation too
+                timed('finish', w.render_finish, frame)  # the last begun frame, an observation too
                 n += 1
             elapsed += time.perf_counter() - t0
+            cpu += time.process_time() - p0
             done += n
             if done < frames:
                 resets += 1
@@ -70,7 +82,10 @@ def measure(town='town2', vehicles=15, frames=400, width=300, height=180, weathe
     return {'obs_per_s': done / elapsed, 'frames': done, 'seconds': elapsed,
             'images_per_s': done * count / elapsed, 'cameras': count, 'width': wd, 'height': h,
             'overlapped': not sync, 'town': town, 'vehicles': vehicles, 'weather': weather,
-            'threads': 1, 'first_reset_s': setup_s, 'episode_resets': resets, 'device': device}
+            'threads': 1, 'first_reset_s': setup_s, 'episode_resets': resets, 'device': device,
+            'begin_ms': 1e3 * calls['begin'][0] / done, 'finish_ms': 1e3 * calls['finish'][0] / done,
+            'caller_cpu_ms': 1e3 * (calls['begin'][1] + calls['finish'][1]) / done,
+            'cpu_ms': 1e3 * cpu / done}
 
 
 def run(args):
