@@ -56,6 +56,23 @@ void require_params(const Params* p, const char* name) {
                                      "matching e2e_*_default_params)");
 }
 
+// Fills a caller's parameter struct of `size` bytes with the defaults: the current struct or an
+// older, shorter one (fields are only ever appended), whose struct_size becomes `size`; only those
+// bytes are written. A larger size than this library knows is a newer caller.
+template <typename Params>
+void fill_defaults(Params* out, std::size_t size, const Params& defaults) {
+  require_arg(out, "params");
+  if (size > sizeof(Params))
+    fail(ErrorCode::kAbiMismatch, "size " + std::to_string(size) +
+                                      " is larger than this library's parameter struct (" +
+                                      std::to_string(sizeof(Params)) + " bytes)");
+  if (size < sizeof(uint32_t))
+    fail(ErrorCode::kInvalidArg, "size " + std::to_string(size) + " cannot hold struct_size");
+  Params v = defaults;
+  v.struct_size = static_cast<uint32_t>(size);
+  std::memcpy(out, &v, size);
+}
+
 // Copies a string into a caller buffer with the size-query convention: *needed always gets the
 // size including the terminating NUL; a NULL or short buffer is E2E_ERR_BUFFER_TOO_SMALL unless
 // buf is NULL (a pure query, which succeeds).
@@ -73,3 +90,16 @@ void write_sized(const T& value, T* out) {
 ProgressFn progress_bridge(e2e_progress_fn fn, void* user);
 
 }  // namespace e2e::capi
+
+// Defines `fn` (the struct of this library's size: for FFI callers built against the same
+// headers) and `fn`_sized (a struct of the caller's size: what the headers' `fn` macro calls) from
+// one expression giving the defaults. `(fn)` keeps the headers' function-like macro from expanding.
+#define E2E_DEFINE_DEFAULT_PARAMS(fn, Params, defaults)                                      \
+  E2E_API e2e_status_t(fn)(Params * params) {                                                \
+    return e2e::capi::api_call(                                                              \
+        #fn, [&] { e2e::capi::fill_defaults(params, sizeof(Params), (defaults)); });         \
+  }                                                                                          \
+  E2E_API e2e_status_t fn##_sized(Params* params, size_t size) {                             \
+    return e2e::capi::api_call(#fn "_sized",                                                 \
+                               [&] { e2e::capi::fill_defaults(params, size, (defaults)); }); \
+  }

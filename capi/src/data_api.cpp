@@ -132,12 +132,8 @@ e2e_prepare_params_t default_prepare_params() {
 
 extern "C" {
 
-E2E_API e2e_status_t e2e_collect_default_params(e2e_collect_params_t* params) {
-  return api_call("e2e_collect_default_params", [&] {
-    require_arg(params, "params");
-    *params = default_collect_params();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_collect_default_params, e2e_collect_params_t,
+                          default_collect_params())
 
 E2E_API e2e_status_t e2e_collect_run(const e2e_collect_params_t* params,
                                      e2e_collect_result_t* out) {
@@ -162,12 +158,8 @@ E2E_API e2e_status_t e2e_collect_run(const e2e_collect_params_t* params,
   });
 }
 
-E2E_API e2e_status_t e2e_data_read_default_params(e2e_data_read_params_t* params) {
-  return api_call("e2e_data_read_default_params", [&] {
-    require_arg(params, "params");
-    *params = default_read_params();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_data_read_default_params, e2e_data_read_params_t,
+                          default_read_params())
 
 E2E_API e2e_status_t e2e_data_stats(const char* recording_dir, const e2e_data_read_params_t* params,
                                     char* json, size_t cap, size_t* needed) {
@@ -191,12 +183,8 @@ E2E_API e2e_status_t e2e_data_stats(const char* recording_dir, const e2e_data_re
   });
 }
 
-E2E_API e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params) {
-  return api_call("e2e_prepare_default_params", [&] {
-    require_arg(params, "params");
-    *params = default_prepare_params();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_prepare_default_params, e2e_prepare_params_t,
+                          default_prepare_params())
 
 E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepare_params_t* params,
                                      char* json, size_t cap, size_t* needed) {

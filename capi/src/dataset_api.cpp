@@ -47,12 +47,8 @@ void require_room(std::size_t have, std::size_t need, const char* what) {
 
 extern "C" {
 
-E2E_API e2e_status_t e2e_dataset_default_params(e2e_dataset_params_t* params) {
-  return api_call("e2e_dataset_default_params", [&] {
-    require_arg(params, "params");
-    *params = default_dataset_params();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_dataset_default_params, e2e_dataset_params_t,
+                          default_dataset_params())
 
 E2E_API e2e_status_t e2e_dataset_open(const char* set_dir, const e2e_dataset_params_t* params,
                                       e2e_dataset_t** out) {

@@ -92,12 +92,7 @@ e2e::eval::BenchmarkConfig benchmark_config(const e2e_eval_params_t& p) {
 
 extern "C" {
 
-E2E_API e2e_status_t e2e_eval_default_params(e2e_eval_params_t* params) {
-  return api_call("e2e_eval_default_params", [&] {
-    require_arg(params, "params");
-    *params = default_eval_params();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_eval_default_params, e2e_eval_params_t, default_eval_params())
 
 E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** out) {
   return api_call("e2e_eval_run", [&] {

@@ -151,18 +151,21 @@ E2E_API e2e_status_t e2e_map_export_xodr(const e2e_map_t* map, const char* path)
   });
 }
 
-E2E_API e2e_status_t e2e_draw_default_params(e2e_draw_params_t* params) {
-  return api_call("e2e_draw_default_params", [&] {
-    require_arg(params, "params");
-    const e2e::map::DrawOptions d;
-    e2e_draw_params_t v{};
-    v.struct_size = sizeof(e2e_draw_params_t);
-    v.pixels_per_m = d.pixels_per_m;
-    v.show_lights = d.show_lights;
-    v.show_signs = d.show_signs;
-    *params = v;
-  });
+namespace {
+
+e2e_draw_params_t default_draw_params() {
+  const e2e::map::DrawOptions d;
+  e2e_draw_params_t v{};
+  v.struct_size = sizeof(e2e_draw_params_t);
+  v.pixels_per_m = d.pixels_per_m;
+  v.show_lights = d.show_lights;
+  v.show_signs = d.show_signs;
+  return v;
 }
+
+}  // namespace
+
+E2E_DEFINE_DEFAULT_PARAMS(e2e_draw_default_params, e2e_draw_params_t, default_draw_params())
 
 E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* route,
                                       const e2e_draw_params_t* params, const char* path) {
@@ -289,17 +292,21 @@ E2E_API e2e_status_t e2e_route_polyline(const e2e_route_t* route, double step_m,
   });
 }
 
-E2E_API e2e_status_t e2e_follower_default_params(e2e_follower_params_t* params) {
-  return api_call("e2e_follower_default_params", [&] {
-    require_arg(params, "params");
-    const e2e::map::FollowerParams d;
-    e2e_follower_params_t v{};
-    v.struct_size = sizeof(e2e_follower_params_t);
-    v.command_distance_m = d.command_distance_m;
-    v.max_deviation_m = d.max_deviation_m;
-    *params = v;
-  });
+namespace {
+
+e2e_follower_params_t default_follower_params() {
+  const e2e::map::FollowerParams d;
+  e2e_follower_params_t v{};
+  v.struct_size = sizeof(e2e_follower_params_t);
+  v.command_distance_m = d.command_distance_m;
+  v.max_deviation_m = d.max_deviation_m;
+  return v;
 }
+
+}  // namespace
+
+E2E_DEFINE_DEFAULT_PARAMS(e2e_follower_default_params, e2e_follower_params_t,
+                          default_follower_params())
 
 E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
                                                const e2e_follower_params_t* params,

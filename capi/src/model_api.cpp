@@ -71,12 +71,7 @@ using e2e::capi::require_arg;
 
 extern "C" {
 
-E2E_API e2e_status_t e2e_model_default_params(e2e_model_params_t* params) {
-  return api_call("e2e_model_default_params", [&] {
-    require_arg(params, "params");
-    *params = e2e::capi::defaults();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_model_default_params, e2e_model_params_t, e2e::capi::defaults())
 
 E2E_API e2e_status_t e2e_model_create(const char* spec, const e2e_model_params_t* params,
                                       e2e_model_t** out) {

@@ -49,12 +49,7 @@ e2e_test_loss_params_t default_test_loss_params() {
 
 extern "C" {
 
-E2E_API e2e_status_t e2e_train_default_params(e2e_train_params_t* params) {
-  return api_call("e2e_train_default_params", [&] {
-    require_arg(params, "params");
-    *params = default_train_params();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_train_default_params, e2e_train_params_t, default_train_params())
 
 E2E_API e2e_status_t e2e_train_run(const e2e_train_params_t* params, e2e_train_result_t* out) {
   return api_call("e2e_train_run", [&] {
@@ -98,12 +93,8 @@ E2E_API e2e_status_t e2e_train_run(const e2e_train_params_t* params, e2e_train_r
   });
 }
 
-E2E_API e2e_status_t e2e_test_loss_default_params(e2e_test_loss_params_t* params) {
-  return api_call("e2e_test_loss_default_params", [&] {
-    require_arg(params, "params");
-    *params = default_test_loss_params();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_test_loss_default_params, e2e_test_loss_params_t,
+                          default_test_loss_params())
 
 E2E_API e2e_status_t e2e_test_loss_run(const char* checkpoint_path, const char* set_dir,
                                        const e2e_test_loss_params_t* params,

@@ -37,12 +37,8 @@ namespace {
 
 extern "C" {
 
-E2E_API e2e_status_t e2e_world_default_params(e2e_world_params_t* params) {
-  return api_call("e2e_world_default_params", [&] {
-    require_arg(params, "params");
-    *params = e2e::capi::default_world_params();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_world_default_params, e2e_world_params_t,
+                          e2e::capi::default_world_params())
 
 E2E_API e2e_status_t e2e_world_create(e2e_world_t** out) {
   return api_call("e2e_world_create", [&] {

@@ -117,12 +117,8 @@ class FirstError {
 
 extern "C" {
 
-E2E_API e2e_status_t e2e_step_many_default_params(e2e_step_many_params_t* params) {
-  return api_call("e2e_step_many_default_params", [&] {
-    require_arg(params, "params");
-    *params = default_step_many_params();
-  });
-}
+E2E_DEFINE_DEFAULT_PARAMS(e2e_step_many_default_params, e2e_step_many_params_t,
+                          default_step_many_params())
 
 E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_control_t* controls,
                                          size_t n, const e2e_step_many_params_t* params) {

@@ -88,7 +88,7 @@ TEST_F(ModelApi, DefaultsAreKerasAdam) {
   EXPECT_DOUBLE_EQ(p.beta1, 0.9);
   EXPECT_DOUBLE_EQ(p.beta2, 0.999);
   EXPECT_DOUBLE_EQ(p.epsilon, 1e-7);
-  EXPECT_EQ(e2e_model_default_params(nullptr), E2E_ERR_INVALID_ARG);
+  EXPECT_EQ((e2e_model_default_params)(nullptr), E2E_ERR_INVALID_ARG);  // the exported symbol
 }
 
 TEST_F(ModelApi, BuiltInModelsAndInfo) {

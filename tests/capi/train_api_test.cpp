@@ -43,8 +43,8 @@ TEST(TrainApi, DefaultsAreThePapersSettings) {
   ASSERT_EQ(e2e_test_loss_default_params(&t), E2E_OK);
   EXPECT_STREQ(t.split, "all");
   EXPECT_EQ(t.batch_size, 64);
-  EXPECT_EQ(e2e_train_default_params(nullptr), E2E_ERR_INVALID_ARG);
-  EXPECT_EQ(e2e_test_loss_default_params(nullptr), E2E_ERR_INVALID_ARG);
+  EXPECT_EQ((e2e_train_default_params)(nullptr), E2E_ERR_INVALID_ARG);  // the exported symbol
+  EXPECT_EQ((e2e_test_loss_default_params)(nullptr), E2E_ERR_INVALID_ARG);
 }
 
 TEST(TrainApi, BadArgumentsAreNamed) {

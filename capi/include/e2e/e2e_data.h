@@ -47,6 +47,8 @@ typedef struct e2e_collect_result {
 } e2e_collect_result_t;
 
 E2E_API e2e_status_t e2e_collect_default_params(e2e_collect_params_t* params);
+E2E_API e2e_status_t e2e_collect_default_params_sized(e2e_collect_params_t* params, size_t size);
+#define e2e_collect_default_params(params) e2e_collect_default_params_sized((params), sizeof(*(params)))
 /* Records (or resumes) a campaign; blocking. A folder that holds a campaign with other settings:
  * E2E_ERR_INVALID_ARG; a cancel from the callback: E2E_ERR_BAD_STATE "cancelled" (complete
  * episodes stay, the ones in flight are removed). */
@@ -61,6 +63,8 @@ typedef struct e2e_data_read_params {
 } e2e_data_read_params_t;
 
 E2E_API e2e_status_t e2e_data_read_default_params(e2e_data_read_params_t* params);
+E2E_API e2e_status_t e2e_data_read_default_params_sized(e2e_data_read_params_t* params, size_t size);
+#define e2e_data_read_default_params(params) e2e_data_read_default_params_sized((params), sizeof(*(params)))
 /* Statistics of a recording as JSON (see docs/DATA.md) into a caller buffer with the size query
  * convention (json NULL: *needed gets the size). Bad data: E2E_ERR_IO / E2E_ERR_FORMAT naming the
  * file and line, or counted under "skipped" with skip_bad. */
@@ -89,6 +93,8 @@ typedef struct e2e_prepare_params {
 } e2e_prepare_params_t;
 
 E2E_API e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params);
+E2E_API e2e_status_t e2e_prepare_default_params_sized(e2e_prepare_params_t* params, size_t size);
+#define e2e_prepare_default_params(params) e2e_prepare_default_params_sized((params), sizeof(*(params)))
 /* Makes the training set; its summary {"train_samples", "val_samples", "train_sequences",
  * "val_sequences", ...} as JSON into json (size query convention), also in SET/set.json. */
 E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepare_params_t* params,
@@ -127,6 +133,8 @@ typedef struct e2e_dataset_info {
 } e2e_dataset_info_t;
 
 E2E_API e2e_status_t e2e_dataset_default_params(e2e_dataset_params_t* params);
+E2E_API e2e_status_t e2e_dataset_default_params_sized(e2e_dataset_params_t* params, size_t size);
+#define e2e_dataset_default_params(params) e2e_dataset_default_params_sized((params), sizeof(*(params)))
 E2E_API e2e_status_t e2e_dataset_open(const char* set_dir, const e2e_dataset_params_t* params,
                                       e2e_dataset_t** out);
 E2E_API e2e_status_t e2e_dataset_destroy(e2e_dataset_t* dataset);

@@ -43,6 +43,8 @@ typedef struct e2e_eval_params {
 } e2e_eval_params_t;
 
 E2E_API e2e_status_t e2e_eval_default_params(e2e_eval_params_t* params);
+E2E_API e2e_status_t e2e_eval_default_params_sized(e2e_eval_params_t* params, size_t size);
+#define e2e_eval_default_params(params) e2e_eval_default_params_sized((params), sizeof(*(params)))
 /* Runs the benchmark (blocking). Unknown agent, town or weather: E2E_ERR_INVALID_ARG naming the
  * valid ones; a checkpoint agent that is missing: E2E_ERR_IO, corrupt or not a checkpoint:
  * E2E_ERR_FORMAT, whose image input is not the camera's 180x300x3: E2E_ERR_INVALID_ARG, each

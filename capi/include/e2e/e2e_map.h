@@ -80,6 +80,8 @@ typedef struct e2e_draw_params {
 } e2e_draw_params_t;
 
 E2E_API e2e_status_t e2e_draw_default_params(e2e_draw_params_t* params);
+E2E_API e2e_status_t e2e_draw_default_params_sized(e2e_draw_params_t* params, size_t size);
+#define e2e_draw_default_params(params) e2e_draw_default_params_sized((params), sizeof(*(params)))
 /* Draws the map top-down to a PNG; route may be NULL. */
 E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* route,
                                       const e2e_draw_params_t* params, const char* path);
@@ -124,6 +126,8 @@ typedef struct e2e_follower_params {
 } e2e_follower_params_t;
 
 E2E_API e2e_status_t e2e_follower_default_params(e2e_follower_params_t* params);
+E2E_API e2e_status_t e2e_follower_default_params_sized(e2e_follower_params_t* params, size_t size);
+#define e2e_follower_default_params(params) e2e_follower_default_params_sized((params), sizeof(*(params)))
 E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
                                                const e2e_follower_params_t* params,
                                                e2e_route_follower_t** out);

@@ -35,6 +35,8 @@ typedef struct e2e_model_params {
 } e2e_model_params_t;
 
 E2E_API e2e_status_t e2e_model_default_params(e2e_model_params_t* params);
+E2E_API e2e_status_t e2e_model_default_params_sized(e2e_model_params_t* params, size_t size);
+#define e2e_model_default_params(params) e2e_model_default_params_sized((params), sizeof(*(params)))
 
 /* spec: "cnn", "cnn_lstm" or the text of a model spec. A spec error is E2E_ERR_FORMAT naming
  * the line. params may be NULL for the defaults. */

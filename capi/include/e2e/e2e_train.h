@@ -60,6 +60,8 @@ typedef struct e2e_train_result {
 } e2e_train_result_t;
 
 E2E_API e2e_status_t e2e_train_default_params(e2e_train_params_t* params);
+E2E_API e2e_status_t e2e_train_default_params_sized(e2e_train_params_t* params, size_t size);
+#define e2e_train_default_params(params) e2e_train_default_params_sized((params), sizeof(*(params)))
 /* Trains (or resumes); blocking. Bad settings, a model that does not fit the set (image size,
  * inputs, sequence length), a RUN that already holds a run when resume is 0, or one made with
  * other settings (the message names the first difference): E2E_ERR_INVALID_ARG. A cancel from
@@ -86,6 +88,8 @@ typedef struct e2e_test_loss_result {
 } e2e_test_loss_result_t;
 
 E2E_API e2e_status_t e2e_test_loss_default_params(e2e_test_loss_params_t* params);
+E2E_API e2e_status_t e2e_test_loss_default_params_sized(e2e_test_loss_params_t* params, size_t size);
+#define e2e_test_loss_default_params(params) e2e_test_loss_default_params_sized((params), sizeof(*(params)))
 /* A missing checkpoint or set: E2E_ERR_IO; a corrupt one: E2E_ERR_FORMAT; a bad split, an
  * empty split or a model that does not fit the set: E2E_ERR_INVALID_ARG. params may be NULL. */
 E2E_API e2e_status_t e2e_test_loss_run(const char* checkpoint_path, const char* set_dir,

@@ -60,6 +60,8 @@ typedef struct e2e_world_params {
 } e2e_world_params_t;
 
 E2E_API e2e_status_t e2e_world_default_params(e2e_world_params_t* params);
+E2E_API e2e_status_t e2e_world_default_params_sized(e2e_world_params_t* params, size_t size);
+#define e2e_world_default_params(params) e2e_world_default_params_sized((params), sizeof(*(params)))
 
 E2E_API e2e_status_t e2e_world_create(e2e_world_t** out);
 E2E_API e2e_status_t e2e_world_destroy(e2e_world_t* world);
@@ -312,6 +314,8 @@ typedef struct e2e_step_many_params {
 } e2e_step_many_params_t;
 
 E2E_API e2e_status_t e2e_step_many_default_params(e2e_step_many_params_t* params);
+E2E_API e2e_status_t e2e_step_many_default_params_sized(e2e_step_many_params_t* params, size_t size);
+#define e2e_step_many_default_params(params) e2e_step_many_default_params_sized((params), sizeof(*(params)))
 E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_control_t* controls,
                                          size_t n, const e2e_step_many_params_t* params);
 
