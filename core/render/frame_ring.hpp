@@ -27,10 +27,9 @@ class FrameRing {
   int pending() const { return static_cast<int>(queue_.size()); }
   int capacity() const { return static_cast<int>(slots_.size()); }
 
-  // The target the next frame draws into, and its slot's index (for other per-slot resources).
-  // Error(kBadState) when every slot holds a frame that was not finished.
+  // The target the next frame draws into. Error(kBadState) when every slot holds a frame that
+  // was not finished.
   const RenderTarget& next_target() const;
-  std::size_t next_slot() const { return next_; }
   // The frame drawn into next_target() is complete: start its readback (see above).
   void submit();
 

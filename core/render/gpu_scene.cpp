@@ -180,22 +180,29 @@ void GpuScene::set_vehicles(const std::vector<world::VehicleSnapshot>& vehicles,
   }
   instance_bytes_.clear();
   pass_instances_.clear();
+  const auto append = [this](std::size_t i) {
+    const auto* src = candidates_.data() + i * sizeof(VehicleInstance);
+    instance_bytes_.insert(instance_bytes_.end(), src, src + sizeof(VehicleInstance));
+  };
   for (std::size_t p = 0; p < passes.size(); ++p) {
     PassInstances pass;
     pass.first = instance_bytes_.size() / sizeof(VehicleInstance);
-    // Near ones first, then far ones.
-    for (const bool near : {true, false}) {
-      for (std::size_t i = 0; i < spheres_.size(); ++i) {
-        const auto& [x, y, z, r] = spheres_[i];
-        if (!passes[p].intersects_sphere({x, y, z}, r)) continue;
-        const double dx = x - eyes[p].x(), dy = y - eyes[p].y();
-        const double reach = detail_range_m_ + r;
-        if ((dx * dx + dy * dy <= reach * reach) != near) continue;
-        const auto* src = candidates_.data() + i * sizeof(VehicleInstance);
-        instance_bytes_.insert(instance_bytes_.end(), src, src + sizeof(VehicleInstance));
-        ++(near ? pass.near : pass.far);
+    // Near ones first (whole cars), then far ones.
+    far_.clear();
+    for (std::size_t i = 0; i < spheres_.size(); ++i) {
+      const auto& [x, y, z, r] = spheres_[i];
+      if (!passes[p].intersects_sphere({x, y, z}, r)) continue;
+      const double dx = x - eyes[p].x(), dy = y - eyes[p].y();
+      const double reach = detail_range_m_ + r;
+      if (dx * dx + dy * dy <= reach * reach) {
+        append(i);
+        ++pass.near;
+      } else {
+        far_.push_back(i);
       }
     }
+    for (const std::size_t i : far_) append(i);
+    pass.far = static_cast<GLsizei>(far_.size());
     pass_instances_.push_back(pass);
   }
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());

@@ -85,6 +85,7 @@ class GpuScene {
   GLsizei shadow_vertices_ = 0;
   std::vector<std::uint8_t> candidates_;        // instances of all vehicles, before culling
   std::vector<std::array<double, 4>> spheres_;  // their bounds: centre, radius
+  std::vector<std::size_t> far_;                // of a pass: vehicles beyond the detail range
 };
 
 }  // namespace e2e::render

@@ -52,10 +52,9 @@ int first_sky_row(const CameraView& view) {
 // The sky shader's colour under the horizon: the haze, through to_display of scene_shaders.cpp.
 std::array<float, 3> haze_display_colour(const WeatherLook& look) {
   std::array<float, 3> out{};
-  const float linear[3] = {look.fog_color[0], look.fog_color[1], look.fog_color[2]};
-  for (int i = 0; i < 3; ++i) {
-    const float c = linear[i] * look.exposure;
-    out[static_cast<std::size_t>(i)] = std::sqrt(c * (1.0f + 0.25f * c) / (1.0f + c));
+  for (std::size_t i = 0; i < 3; ++i) {
+    const float c = look.fog_color[i] * look.exposure;
+    out[i] = std::sqrt(c * (1.0f + 0.25f * c) / (1.0f + c));
   }
   return out;
 }

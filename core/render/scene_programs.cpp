@@ -25,8 +25,7 @@ ScenePrograms::ScenePrograms()
       wet_sidewalks(scene("wet sidewalks", SceneProgram::kWetSidewalks)),
       vehicles(scene("vehicles", SceneProgram::kVehicles)),
       signs(scene("signs", SceneProgram::kSigns)),
-      depth_statics("shadow (static)", depth_vertex_source(false), depth_fragment_source(), kBlocks,
-                    {}),
+      depth_statics("shadow (static)", depth_vertex_source(), depth_fragment_source(), kBlocks, {}),
       vehicle_shadows("vehicle shadows", vehicle_shadow_vertex_source(),
                       vehicle_shadow_fragment_source(), kBlocks, kSamplers),
       sky("sky", sky_vertex_source(), sky_fragment_source(), kBlocks, kSamplers) {}

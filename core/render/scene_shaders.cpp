@@ -197,12 +197,7 @@ void main() {
 
 const char* kDepthVertex = R"(
 void main() {
-#ifdef INSTANCED
-  vec3 world = i_position.xyz + rotate(i_rotation, a_position * i_scale.xyz);
-#else
-  vec3 world = a_position;
-#endif
-  gl_Position = view_proj * vec4(world, 1.0);
+  gl_Position = view_proj * vec4(a_position, 1.0);
 }
 )";
 
@@ -329,8 +324,8 @@ std::string scene_fragment_source(SceneProgram program) {
   return std::string(kCommon) + defines(program) + kSceneFragment;
 }
 
-std::string depth_vertex_source(bool instanced) {
-  return std::string(kCommon) + define(instanced, "INSTANCED") + kVertexInputs + kDepthVertex;
+std::string depth_vertex_source() {
+  return std::string(kCommon) + kVertexInputs + kDepthVertex;
 }
 
 std::string depth_fragment_source() {

@@ -29,8 +29,8 @@ enum class SceneProgram {
 
 std::string scene_vertex_source(SceneProgram program);
 std::string scene_fragment_source(SceneProgram program);
-// Depth only, for the sun's shadow map.
-std::string depth_vertex_source(bool instanced);
+// Depth only, for the town's shadow map (static solids).
+std::string depth_vertex_source();
 std::string depth_fragment_source();
 // Vehicles' shadow polygons, blended multiplicatively (vehicle_shadows.hpp).
 std::string vehicle_shadow_vertex_source();
