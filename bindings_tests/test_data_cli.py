@@ -18,7 +18,7 @@ from e2edrive.errors import E2EError
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), '..'))
 COLUMNS = ['frame', 'time_s', 'town', 'weather', 'steer', 'throttle', 'brake', 'speed_kmh',
            'speed_limit_kmh', 'traffic_light', 'hlc', 'noise_active', 'recovery', 'x', 'y', 'yaw',
-           'lane_offset_m', 'route_progress']
+           'lane_offset_m', 'route_progress', 'light_distance_m']
 SMALL = ['--town', 'town2', '--observations', '80', '--episode-frames', '20', '--jobs', '2',
          '--weathers', 'ClearNoon,ClearSunset', '--vehicles', '0,5', '--seed', '4']
 

@@ -125,6 +125,9 @@ e2e_prepare_params_t default_prepare_params() {
   p.seed = o.seed;
   p.skip_bad = o.skip_bad;
   p.threads = o.threads;
+  p.red_light_horizon_m = o.red_light_horizon_m;
+  p.per_camera_balance = o.per_camera_balance;
+  p.start_windows = o.start_windows;
   return p;
 }
 
@@ -212,6 +215,9 @@ E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepar
     o.seed = p.seed;
     o.skip_bad = p.skip_bad != 0;
     o.threads = p.threads;
+    o.red_light_horizon_m = p.red_light_horizon_m;
+    o.per_camera_balance = p.per_camera_balance != 0;
+    o.start_windows = p.start_windows != 0;
     const e2e::data::PrepareResult r = e2e::data::prepare_training_set(recording_dir, o);
     copy_string_out(e2e::data::prepare_result_json(r), json, cap, needed);
   });

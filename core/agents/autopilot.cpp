@@ -15,6 +15,12 @@ constexpr double kGravity = 9.81;
 constexpr double kFollowHorizonM = 60.0;
 constexpr double kSiblingOverlapM = 8.0;
 constexpr double kYieldHorizonM = 20.0;
+constexpr double kNoStop = 1e9;
+constexpr double kStandingMs = 0.5;        // a lead slower than this is a standing target
+constexpr double kStandingLeadGapM = 3.0;  // stop this far behind a standing car
+constexpr double kStandstillMs = 0.3;
+constexpr double kCreepStopM = 2.5;    // a target this close stops the car whatever its speed
+constexpr double kTargetMovedM = 2.0;  // a held target this much further away lets the car go
 
 double wrap(double a) {
   return std::remainder(a, 2 * std::numbers::pi);
@@ -66,7 +72,9 @@ void Autopilot::reset(const world::World& world) {
                                                   2 * params_.comfort_decel * kProfileStepM));
   }
   integral_ = 0;
-  yellow_go_light_ = -1;
+  yellow_go_light_ = yellow_stop_light_ = -1;
+  stop_gap_ = stopped_gap_ = kNoStop;
+  stopping_ = false;
 }
 
 double Autopilot::profile_speed(double progress_m) const {
@@ -120,6 +128,15 @@ double Autopilot::desired_accel(const world::World& world) {
   const double progress = m.route_progress_m;
   target_speed_ = profile_speed(progress);
   double acc = idm(v, target_speed_, 1e9, 0, 0, params_);
+  stop_gap_ = kNoStop;
+  // A standing target `gap` metres ahead of the front bumper: a decisive stop (control()), or
+  // the smooth IDM stop of old.
+  auto stop_at = [&](double gap, double s0) {
+    if (params_.decisive_stop)
+      stop_gap_ = std::min(stop_gap_, std::max(gap - s0, 0.0));
+    else
+      acc = std::min(acc, idm(v, target_speed_, std::max(gap, 0.0), 0, s0, params_));
+  };
 
   // The nearest vehicle ahead on the route's lanes.
   double gap = 1e9, lead = 0;
@@ -165,7 +182,12 @@ double Autopilot::desired_accel(const world::World& world) {
       if (g < gap) gap = g, lead = along;
     }
   }
-  if (gap < 1e8) acc = std::min(acc, idm(v, target_speed_, gap, lead, params_.min_gap_m, params_));
+  if (gap < 1e8) {
+    if (params_.decisive_stop && lead < kStandingMs)
+      stop_at(gap, kStandingLeadGapM);
+    else
+      acc = std::min(acc, idm(v, target_speed_, gap, lead, params_.min_gap_m, params_));
+  }
 
   // Stop line of a red or (stoppable) yellow light.
   if (m.light_index >= 0 && m.light != world::LightState::kGreen) {
@@ -173,15 +195,22 @@ double Autopilot::desired_accel(const world::World& world) {
     bool stop = m.light == world::LightState::kRed;
     if (m.light == world::LightState::kYellow) {
       const bool can_stop = to_line > 0 && v * v / (2 * to_line) <= params_.yellow_max_decel;
-      if (yellow_go_light_ != m.light_index && can_stop) stop = true;
+      // A decision to stop is kept: a car rolling towards the line would otherwise find, late,
+      // that it can no longer stop comfortably and go on into the red.
+      if (yellow_stop_light_ == m.light_index) {
+        stop = true;
+      } else if (yellow_go_light_ != m.light_index && can_stop) {
+        stop = true;
+        yellow_stop_light_ = m.light_index;
+      }
       if (!stop) yellow_go_light_ = m.light_index;
     }
     if (m.light == world::LightState::kRed && yellow_go_light_ == m.light_index && to_line < 0) {
       stop = false;  // already over the line on yellow: clear the junction
     }
-    if (stop) acc = std::min(acc, idm(v, target_speed_, std::max(to_line, 0.0), 0, 0.3, params_));
+    if (stop) stop_at(to_line, 0.3);
   } else if (m.light == world::LightState::kGreen) {
-    yellow_go_light_ = -1;
+    yellow_go_light_ = yellow_stop_light_ = -1;
   }
 
   // Yield before a junction whose conflicting paths are held by traffic.
@@ -195,12 +224,45 @@ double Autopilot::desired_accel(const world::World& world) {
       for (std::size_t s = man.first_segment; s <= man.last_segment && count < 8; ++s) {
         lanes[count++] = segs[s].lane;
       }
-      if (!world.traffic().junction_clear(lanes, count)) {
-        acc = std::min(acc, idm(v, target_speed_, std::max(to_entry - 1.0, 0.0), 0, 0.3, params_));
-      }
+      if (!world.traffic().junction_clear(lanes, count)) stop_at(to_entry - 1.0, 0.3);
     }
   }
   return acc;
+}
+
+void Autopilot::stop_control(double v, world::VehicleControl& out,
+                             const world::VehicleParams& car) {
+  if (stop_gap_ >= kNoStop) {
+    stopping_ = false;
+    stopped_gap_ = kNoStop;
+    return;
+  }
+  const double d = stop_gap_;
+  if (stopping_ && v < kStandstillMs) {
+    if (stopped_gap_ >= kNoStop) stopped_gap_ = d;
+    if (d > stopped_gap_ + kTargetMovedM) {  // the car ahead drove off: approach again
+      stopping_ = false;
+      stopped_gap_ = kNoStop;
+      return;
+    }
+    out.throttle = 0;
+    out.brake = params_.hold_brake;
+    return;
+  }
+  const double need = v * v / (2.0 * std::max(d, 0.05));
+  if (!stopping_ && (need >= params_.stop_start_decel || d < kCreepStopM)) {
+    stopping_ = true;
+    stopped_gap_ = kNoStop;
+  }
+  if (stopping_) {
+    integral_ = 0;
+    out.throttle = 0;
+    out.brake = std::clamp(std::max(need, params_.stop_decel) * car.mass_kg / car.brake_force_n,
+                           out.brake, 1.0);
+  } else if (need >= params_.coast_decel) {  // roll towards it (braking for a curve stays)
+    integral_ = 0;
+    out.throttle = 0;
+  }
 }
 
 world::VehicleControl Autopilot::control(const world::World& world) {
@@ -231,6 +293,7 @@ world::VehicleControl Autopilot::control(const world::World& world) {
     out.brake = std::clamp(-acc * car.mass_kg / car.brake_force_n, 0.0, 1.0);
     if (v < 0.5) out.brake = std::max(out.brake, 0.3);
   }
+  stop_control(v, out, car);  // a standing target ahead overrides the throttle
   return out;
 }
 

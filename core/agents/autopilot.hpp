@@ -30,6 +30,11 @@ struct AutopilotParams {
   double time_headway_s = 1.5, min_gap_m = 4.0;
   double max_accel = 2.0;
   double speed_ki = 0.05;  // throttle per (m/s x s) of speed error
+  bool decisive_stop = true;
+  double coast_decel = 1.0;       // m/s^2 a stop needs before the expert lifts off the throttle
+  double stop_start_decel = 5.5;  // m/s^2 a stop needs before the expert brakes
+  double stop_decel = 6.0;        // m/s^2 at least, once braking for a stop
+  double hold_brake = 1.0;        // at a standstill before a target
 };
 
 class Autopilot {
@@ -43,17 +48,28 @@ class Autopilot {
 
   // The speed the expert aims for now, m/s (for tests and logs).
   double target_speed() const { return target_speed_; }
+  // The distance from the front bumper to the nearest standing target's stop point (m), or a
+  // large value without one; and whether a decisive stop is under way (tests, logs).
+  double stop_gap() const { return stop_gap_; }
+  bool stopping() const { return stopping_; }
 
  private:
   double profile_speed(double progress_m) const;
   double steer(const world::World& world) const;
   double desired_accel(const world::World& world);
+  // The decisive stop: overrides the throttle (and raises the brake) of `out` while a standing
+  // target is near.
+  void stop_control(double v, world::VehicleControl& out, const world::VehicleParams& car);
 
   AutopilotParams params_;
   std::vector<double> profile_;  // target speed every kProfileStepM along the route
   double integral_ = 0;
   double target_speed_ = 0;
-  int yellow_go_light_ = -1;  // a yellow it decided to pass
+  int yellow_go_light_ = -1;    // a yellow it decided to pass
+  int yellow_stop_light_ = -1;  // a yellow it decided to stop for
+  double stop_gap_ = 1e9;
+  bool stopping_ = false;
+  double stopped_gap_ = 1e9;  // the stop gap when the car came to a standstill
 };
 
 }  // namespace e2e::agents

@@ -89,8 +89,9 @@ world::VehicleControl ModelDriver::drive(std::span<const std::uint8_t> frame,
              std::to_string(frame_width()) + " x " + std::to_string(frame_channels()) + " = " +
              std::to_string(frame_bytes()));
   float measurements[kModelMeasurements];
-  model_measurements(m.speed_kmh, m.speed_limit_kmh, m.light == world::LightState::kRed,
-                     measurements);
+  const bool red = red_light_input(m.light == world::LightState::kRed, m.light_distance_m,
+                                   model_->spec().red_light_horizon_m);
+  model_measurements(m.speed_kmh, m.speed_limit_kmh, red, measurements);
   float features[kModelFeatures];
   model_features(measurements, static_cast<std::int32_t>(m.command), features);
 

@@ -5,7 +5,8 @@
 // costs one pass of the convolutional layers however many sequences the frame takes part in.
 //
 // Inputs, as the trainer builds them (model_inputs.hpp): the frame (height x width x 3 RGB
-// bytes, the model's image size), [speed / 100, speed limit / 100, red light] and the HLC one-hot.
+// bytes, the model's image size), [speed / 100, speed limit / 100, red light] and the HLC one-hot;
+// the red light counts within the spec's red_light_horizon only, as the model was trained.
 // The sequence is the frames of steps t - (S-1) k, ..., t - k, t, oldest first (k: the sequence
 // interval, 3 by default: the data are recorded at every 20 Hz step and the trainer takes every
 // third frame). Until S-1 intervals have passed since reset(), missing older steps are the oldest

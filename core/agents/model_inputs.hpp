@@ -12,6 +12,16 @@ inline constexpr int kModelHlcs = 4;
 inline constexpr int kModelFeatures = kModelMeasurements + kModelHlcs;
 inline constexpr int kRecordedRedLight = 3;  // log.csv traffic_light value of a red light
 
+// The paper's code marked the nearest light facing the car within about 12 m (NOTES.md); the
+// world reports the light that governs the route up to 60 m ahead with its distance. The input
+// counts a red light only within horizon_m of its stop line when a horizon is given (> 0); an
+// unknown distance (< 0) is outside every horizon. The training set stores its horizon and the
+// checkpoint's spec carries it, so the model driver gives the input the model was trained on.
+inline constexpr double kPaperRedLightHorizonM = 12.0;
+inline bool red_light_input(bool red, double distance_m, double horizon_m) {
+  return red && (horizon_m <= 0 || (distance_m >= 0 && distance_m <= horizon_m));
+}
+
 // The three measurement inputs.
 inline void model_measurements(double speed_kmh, double speed_limit_kmh, bool red_light,
                                float* out) {

@@ -139,8 +139,11 @@ void BatchReader::fill(Batch& batch, const std::vector<std::size_t>& chosen) {
         ep.dir + "/" +
         image_file(row.frame, ep.meta.cameras[static_cast<std::size_t>(it.camera)].name);
     float* m = batch.measurements.data() + k * kMeasurementsPerStep;
-    agents::model_measurements(row.speed_kmh, row.speed_limit_kmh,
-                               row.traffic_light == agents::kRecordedRedLight, m);
+    agents::model_measurements(
+        row.speed_kmh, row.speed_limit_kmh,
+        agents::red_light_input(row.traffic_light == agents::kRecordedRedLight,
+                                row.light_distance_m, set_->red_light_horizon_m),
+        m);
     batch.hlc[k] = row.hlc;
     try {
       cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);

@@ -40,6 +40,7 @@ LogRow log_row(const world::Measurements& m, const world::World& w, const agents
   r.yaw = m.pose.yaw;
   r.lane_offset_m = m.lane_offset_m;
   r.route_progress = m.route_progress;
+  r.light_distance_m = m.light_index >= 0 ? m.light_distance_m : -1.0;
   return r;
 }
 

@@ -10,7 +10,7 @@
 namespace e2e::data {
 namespace {
 
-constexpr std::array<std::string_view, 18> kColumns{"frame",
+constexpr std::array<std::string_view, 19> kColumns{"frame",
                                                     "time_s",
                                                     "town",
                                                     "weather",
@@ -27,7 +27,10 @@ constexpr std::array<std::string_view, 18> kColumns{"frame",
                                                     "y",
                                                     "yaw",
                                                     "lane_offset_m",
-                                                    "route_progress"};
+                                                    "route_progress",
+                                                    "light_distance_m"};
+// Logs recorded before light_distance_m was appended end at route_progress.
+constexpr std::size_t kOldColumns = 18;
 
 void append_double(std::string& out, double v) {
   if (v == 0) v = 0.0;  // no "-0" in the log
@@ -49,10 +52,12 @@ class FieldParser {
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
-    if (fields_.size() != kColumns.size())
+    if (fields_.size() != kColumns.size() && fields_.size() != kOldColumns)
       bad("has " + std::to_string(fields_.size()) + " fields, log.csv has " +
           std::to_string(kColumns.size()) + " columns");
   }
+
+  std::size_t count() const { return fields_.size(); }
 
   std::string text(std::size_t i) const {
     if (fields_[i].empty()) bad("column " + std::string(kColumns[i]) + " is empty");
@@ -110,6 +115,11 @@ std::string_view log_header() {
   return header;
 }
 
+std::string_view log_header_before_light_distance() {
+  const std::string_view h = log_header();
+  return h.substr(0, h.rfind(','));
+}
+
 std::string format_log_row(const LogRow& r) {
   std::string out;
   out.reserve(200);
@@ -127,7 +137,7 @@ std::string format_log_row(const LogRow& r) {
   out += ',' + std::to_string(r.traffic_light) + ',' + std::to_string(r.hlc);
   out += r.noise_active ? ",1" : ",0";
   out += r.recovery ? ",1" : ",0";
-  for (double v : {r.x, r.y, r.yaw, r.lane_offset_m, r.route_progress}) {
+  for (double v : {r.x, r.y, r.yaw, r.lane_offset_m, r.route_progress, r.light_distance_m}) {
     out += ',';
     append_double(out, v);
   }
@@ -155,6 +165,7 @@ LogRow parse_log_row(std::string_view line, const std::string& file, std::size_t
   r.yaw = p.real(15);
   r.lane_offset_m = p.real(16);
   r.route_progress = p.real(17);
+  if (p.count() > kOldColumns) r.light_distance_m = p.ranged(18, -1, 1e6);
   return r;
 }
 

@@ -22,13 +22,19 @@ struct LogRow {
   double x = 0, y = 0, yaw = 0;
   double lane_offset_m = 0;
   double route_progress = 0;
+  // From the ego's centre to the stop line of the light that governs the route (the recorded
+  // traffic_light), metres; -1 with no light, or in a log recorded before the column existed.
+  double light_distance_m = -1;
 };
 
 // The header line of log.csv, without the newline.
 std::string_view log_header();
+// The header of logs recorded before light_distance_m was appended (still read).
+std::string_view log_header_before_light_distance();
 // One line, without the newline; doubles round-trip exactly.
 std::string format_log_row(const LogRow& row);
-// Parses one line. Error(kFormat) "<file>:<line>: ..." naming the column for a wrong field count,
+// Parses one line; a line of a log recorded before light_distance_m (18 columns) reads with -1
+// there. Error(kFormat) "<file>:<line>: ..." naming the column for a wrong field count,
 // a field that is not a number, or a value outside its range.
 LogRow parse_log_row(std::string_view line, const std::string& file, std::size_t line_number);
 

@@ -64,6 +64,9 @@ void validate(const PrepareOptions& o) {
           "prepare: sequence length must be 1..64");
   require(o.sequence_interval >= 1 && o.sequence_interval <= 100,
           "prepare: sequence interval must be 1..100");
+  require(std::isfinite(o.red_light_horizon_m) && o.red_light_horizon_m >= 0 &&
+              o.red_light_horizon_m <= 1000,
+          "prepare: red light horizon must be 0 (the route's light up to 60 m) or 0..1000 m");
 }
 
 // Which episodes train: a seeded shuffle, the first train_share of them (at least one of each
@@ -87,7 +90,10 @@ int camera_index(const EpisodeMeta& meta, std::string_view name) {
   return -1;
 }
 
-// Step 1-2 (and the windows of step 8): the camera items of every usable target frame.
+// Step 1-2 (and the windows of step 8): the camera items of every usable target frame, an
+// observation's cameras one after another (the balance keeps them together). A window whose
+// older steps lie before the episode's first frame repeats that frame, as the model driver does
+// after a reset (unless start_windows is off: then windows begin once they are whole).
 std::vector<IndexItem> camera_items(const std::vector<EpisodeRecord>& episodes,
                                     const std::vector<bool>& is_train, const PrepareOptions& o,
                                     int length) {
@@ -103,18 +109,25 @@ std::vector<IndexItem> camera_items(const std::vector<EpisodeRecord>& episodes,
       if (left >= 0) cams.emplace_back(left, o.side_steer_shift);
       if (right >= 0) cams.emplace_back(right, -o.side_steer_shift);
     }
-    const std::int64_t frame_step =
-        static_cast<std::int64_t>(o.sequence_interval) * ep.meta.frame_stride;
-    for (std::size_t t = span; t < ep.rows.size(); ++t) {
+    const std::int64_t stride = ep.meta.frame_stride;
+    const std::int64_t frame_step = static_cast<std::int64_t>(o.sequence_interval) * stride;
+    for (std::size_t t = o.start_windows ? 0 : span; t < ep.rows.size(); ++t) {
       const LogRow& target = ep.rows[t];
       if (target.noise_active && !o.include_noisy) continue;
       std::vector<std::size_t> rows;
       bool spaced = true;
       for (int k = length - 1; k >= 0; --k) {
-        const std::size_t r = t - static_cast<std::size_t>(k * o.sequence_interval);
+        const std::size_t back = static_cast<std::size_t>(k * o.sequence_interval);
+        if (back > t) {
+          // Before the first frame: that frame, if no row between it and the target was dropped.
+          spaced =
+              spaced && target.frame - ep.rows[0].frame == static_cast<std::int64_t>(t) * stride;
+          rows.push_back(0);
+          continue;
+        }
         // Rows dropped as bad would put the steps further apart than the interval.
-        spaced = spaced && ep.rows[r].frame == target.frame - k * frame_step;
-        rows.push_back(r);
+        spaced = spaced && ep.rows[t - back].frame == target.frame - k * frame_step;
+        rows.push_back(t - back);
       }
       if (!spaced) continue;
       for (const auto& [camera, shift] : cams) {
@@ -137,46 +150,8 @@ const LogRow& target_row(const std::vector<EpisodeRecord>& episodes, const Index
   return episodes[static_cast<std::size_t>(it.episode)].rows[it.rows.back()];
 }
 
-// Steps 3-6.
-std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
-                                           const std::vector<EpisodeRecord>& episodes,
-                                           const PrepareOptions& o) {
-  std::vector<IndexItem> kept;
-  for (IndexItem& it : items) {
-    const LogRow& row = target_row(episodes, it);
-    if (std::abs(row.speed_kmh) < kStationaryKmh &&
-        unit(item_hash(o.seed, kStationary, it, 0)) >= o.stationary_keep)
-      continue;
-    const double steer = std::abs(static_cast<double>(it.steer));
-    if (steer < o.small_steer && unit(item_hash(o.seed, kSmallSteer, it, 0)) >= o.small_steer_keep)
-      continue;
-    const int copies = steer > o.large_steer ? 1 + o.large_steer_copies : 1;
-    for (int c = 0; c < copies; ++c) kept.push_back(it);
-  }
-
-  if (o.balance_hlc) {
-    std::array<std::vector<std::size_t>, 4> by_hlc;
-    for (std::size_t i = 0; i < kept.size(); ++i)
-      by_hlc[static_cast<std::size_t>(target_row(episodes, kept[i]).hlc)].push_back(i);
-    std::size_t rarest = SIZE_MAX;
-    for (int h = 1; h <= 3; ++h)
-      if (!by_hlc[h].empty()) rarest = std::min(rarest, by_hlc[h].size());
-    std::vector<bool> drop(kept.size(), false);
-    for (int h = 1; h <= 3; ++h) {
-      auto& ids = by_hlc[h];
-      if (ids.size() <= rarest) continue;
-      // A seeded order; the first `rarest` stay. Duplicates get distinct keys by position.
-      std::vector<std::pair<std::uint64_t, std::size_t>> keyed;
-      for (std::size_t i : ids) keyed.emplace_back(item_hash(o.seed, kHlcOrder, kept[i], i), i);
-      std::sort(keyed.begin(), keyed.end());
-      for (std::size_t k = rarest; k < keyed.size(); ++k) drop[keyed[k].second] = true;
-    }
-    std::vector<IndexItem> balanced;
-    for (std::size_t i = 0; i < kept.size(); ++i)
-      if (!drop[i]) balanced.push_back(std::move(kept[i]));
-    kept = std::move(balanced);
-  }
-
+// Step 6: each sample, then its augmented copy.
+std::vector<IndexItem> finish_augment(std::vector<IndexItem> kept, const PrepareOptions& o) {
   if (!o.augment) return kept;
   std::vector<IndexItem> out;
   out.reserve(kept.size() * 2);
@@ -191,6 +166,84 @@ std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
   return out;
 }
 
+// The observations of camera_items' output: [begin, end) runs of items with the same episode and
+// target row (its cameras).
+std::vector<std::pair<std::size_t, std::size_t>> observations(const std::vector<IndexItem>& items) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t i = 0; i < items.size();) {
+    std::size_t j = i + 1;
+    while (j < items.size() && items[j].episode == items[i].episode &&
+           items[j].rows.back() == items[i].rows.back())
+      ++j;
+    out.emplace_back(i, j);
+    i = j;
+  }
+  return out;
+}
+
+// Steps 3-6. The stationary, steering and HLC decisions are taken per observation, on the
+// expert's own (centre) label, so that an observation's side cameras stay with it: balancing on
+// the shifted labels would keep the straight road's side copies (|0 +/- shift| > small) and drop
+// its centre samples, so that most straight-road samples carried a synthetic correction.
+// With per_camera_balance, the decisions of old: per camera sample, on its shifted label.
+std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
+                                           const std::vector<EpisodeRecord>& episodes,
+                                           const PrepareOptions& o) {
+  std::vector<std::pair<std::size_t, std::size_t>> groups;
+  if (o.per_camera_balance) {
+    for (std::size_t i = 0; i < items.size(); ++i) groups.emplace_back(i, i + 1);
+  } else {
+    groups = observations(items);
+  }
+  // The decisions' key: the observation's centre item, or the camera item itself.
+  auto key = [&](const std::pair<std::size_t, std::size_t>& g) -> IndexItem {
+    IndexItem k = items[g.first];
+    if (!o.per_camera_balance) k.camera = -1;
+    return k;
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> kept;
+  for (const auto& g : groups) {
+    const IndexItem k = key(g);
+    const LogRow& row = target_row(episodes, k);
+    if (std::abs(row.speed_kmh) < kStationaryKmh &&
+        unit(item_hash(o.seed, kStationary, k, 0)) >= o.stationary_keep)
+      continue;
+    const double steer =
+        o.per_camera_balance ? std::abs(static_cast<double>(k.steer)) : std::abs(row.steer);
+    if (steer < o.small_steer && unit(item_hash(o.seed, kSmallSteer, k, 0)) >= o.small_steer_keep)
+      continue;
+    const int copies = steer > o.large_steer ? 1 + o.large_steer_copies : 1;
+    for (int c = 0; c < copies; ++c) kept.push_back(g);
+  }
+
+  if (o.balance_hlc) {
+    std::array<std::vector<std::size_t>, 4> by_hlc;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      by_hlc[static_cast<std::size_t>(target_row(episodes, items[kept[i].first]).hlc)].push_back(i);
+    std::size_t rarest = SIZE_MAX;
+    for (int h = 1; h <= 3; ++h)
+      if (!by_hlc[h].empty()) rarest = std::min(rarest, by_hlc[h].size());
+    std::vector<bool> drop(kept.size(), false);
+    for (int h = 1; h <= 3; ++h) {
+      auto& ids = by_hlc[h];
+      if (ids.size() <= rarest) continue;
+      // A seeded order; the first `rarest` stay. Duplicates get distinct keys by position.
+      std::vector<std::pair<std::uint64_t, std::size_t>> keyed;
+      for (std::size_t i : ids)
+        keyed.emplace_back(item_hash(o.seed, kHlcOrder, key(kept[i]), i), i);
+      std::sort(keyed.begin(), keyed.end());
+      for (std::size_t k = rarest; k < keyed.size(); ++k) drop[keyed[k].second] = true;
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> balanced;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      if (!drop[i]) balanced.push_back(kept[i]);
+    kept = std::move(balanced);
+  }
+  std::vector<IndexItem> chosen;
+  for (const auto& [begin, end] : kept)
+    for (std::size_t i = begin; i < end; ++i) chosen.push_back(items[i]);
+  return finish_augment(std::move(chosen), o);
+}
 // The recording as set.json names it: relative to the set folder, so that a set moved together
 // with its recording still finds it (symbolic links resolved first, so that ".." means what it
 // says); the absolute path when there is no relative one.
@@ -201,10 +254,17 @@ std::string source_relative_to(const std::string& recording_dir, const std::stri
   return rel.empty() ? rec.string() : rel.string();
 }
 
-double small_share(const std::vector<IndexItem>& items, double small) {
+// The share of samples whose steering counts as small for the balance: the expert's (centre)
+// label, or with per_camera_balance the sample's own shifted label.
+double small_share(const std::vector<IndexItem>& items, const std::vector<EpisodeRecord>& episodes,
+                   const PrepareOptions& o) {
   if (items.empty()) return 0;
   std::size_t n = 0;
-  for (const IndexItem& it : items) n += std::abs(static_cast<double>(it.steer)) < small ? 1 : 0;
+  for (const IndexItem& it : items) {
+    const double steer =
+        o.per_camera_balance ? static_cast<double>(it.steer) : target_row(episodes, it).steer;
+    n += std::abs(steer) < o.small_steer ? 1 : 0;
+  }
   return static_cast<double>(n) / static_cast<double>(items.size());
 }
 
@@ -218,13 +278,21 @@ PrepareResult prepare_training_set(const std::string& recording_dir, const Prepa
   ro.check_images = true;
   ro.threads = o.threads;
   const std::vector<EpisodeRecord> episodes = load_recording(recording_dir, ro, result.bad);
+  if (o.red_light_horizon_m > 0)
+    for (const EpisodeRecord& ep : episodes)
+      for (const LogRow& row : ep.rows)
+        if (row.traffic_light != 0 && row.light_distance_m < 0)
+          fail(ErrorCode::kFormat,
+               ep.dir + "/log.csv: frame " + std::to_string(row.frame) +
+                   " has a traffic light but no light_distance_m (recorded before the column "
+                   "existed): collect it again, or prepare with red light horizon 0");
   const std::vector<bool> is_train = split_episodes(episodes.size(), o);
   for (bool t : is_train) (t ? result.train_episodes : result.val_episodes) += 1;
 
   std::vector<IndexItem> samples = camera_items(episodes, is_train, o, 1);
-  result.small_steer_share_before = small_share(samples, o.small_steer);
+  result.small_steer_share_before = small_share(samples, episodes, o);
   samples = balance_and_augment(std::move(samples), episodes, o);
-  result.small_steer_share_after = small_share(samples, o.small_steer);
+  result.small_steer_share_after = small_share(samples, episodes, o);
   std::vector<IndexItem> sequences =
       balance_and_augment(camera_items(episodes, is_train, o, o.sequence_length), episodes, o);
   for (const IndexItem& it : samples) (it.train ? result.train_samples : result.val_samples) += 1;
@@ -258,6 +326,9 @@ PrepareResult prepare_training_set(const std::string& recording_dir, const Prepa
                                   .add("sequence_length", o.sequence_length)
                                   .add("sequence_interval", o.sequence_interval)
                                   .add("seed", o.seed)
+                                  .add("red_light_horizon_m", o.red_light_horizon_m)
+                                  .add("per_camera_balance", o.per_camera_balance)
+                                  .add("start_windows", o.start_windows)
                                   .str();
   const render::CameraSpec& cam = episodes.front().meta.cameras.front();
   const std::string summary = prepare_result_json(result);
@@ -268,6 +339,7 @@ PrepareResult prepare_training_set(const std::string& recording_dir, const Prepa
           .add("source_absolute", fs::weakly_canonical(fs::absolute(recording_dir)).string())
           .add("image_width", cam.width)
           .add("image_height", cam.height)
+          .add("red_light_horizon_m", o.red_light_horizon_m)
           .add_raw("train_episodes", train_names + "]")
           .add_raw("val_episodes", val_names + "]")
           .add_raw("options", options)

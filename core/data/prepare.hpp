@@ -5,11 +5,12 @@
 // 2. a centre-camera sample per frame, and left / right samples whose steering is shifted by
 //    +side_steer_shift / -side_steer_shift (CARLA steering: + is right, so the left camera, which
 //    sees the car too far left, learns to steer right);
-// 3. stationary samples (|speed| < kStationaryKmh) are downsampled to stationary_keep;
-// 4. steering balance: samples with |steer| < small_steer are kept with probability
-//    small_steer_keep, those with |steer| > large_steer get large_steer_copies duplicates;
-// 5. junction HLC balance: left, right and straight are each downsampled to the count of the
-//    rarest of them that occurs;
+// 3. stationary observations (|speed| < kStationaryKmh) are downsampled to stationary_keep;
+// 4. steering balance on the expert's (centre) label: observations with |steer| < small_steer are
+//    kept with probability small_steer_keep, those with |steer| > large_steer get
+//    large_steer_copies duplicates; an observation's camera samples are kept or dropped together;
+// 5. junction HLC balance: left, right and straight observations are each downsampled to the
+//    count of the rarest of them that occurs;
 // 6. one augmented copy per sample with a transform drawn at random (id and seed in the index; the
 //    reader applies it);
 // 7. the episodes are split train_share / rest into train and validation, so that no episode
@@ -22,18 +23,25 @@
 #include <cstdint>
 #include <string>
 
+#include "core/agents/model_inputs.hpp"
 #include "core/data/recording.hpp"
 
 namespace e2e::data {
 
+// Steering here is in e2edrive's units: steer 1 turns the inner front wheel 35 degrees; in CARLA
+// 0.8, whose numbers the paper gives, steer 1 was about 70 degrees. The defaults are the paper's
+// numbers in our units (x 2): side cameras +/-0.2 (the paper's +/-0.1), small steer 0.1 (0.05),
+// large steer 0.4 (0.2). docs/DATA.md has the geometry and the autopilot's own recovery behind it.
+inline constexpr double kCarlaSteerToOurs = 70.0 / 35.0;
+
 struct PrepareOptions {
   std::string out;
   bool side_cameras = true;
-  double side_steer_shift = 0.1;
+  double side_steer_shift = 0.1 * kCarlaSteerToOurs;
   bool augment = true;
   bool include_noisy = false;
-  double small_steer = 0.05, small_steer_keep = 0.3;
-  double large_steer = 0.2;
+  double small_steer = 0.05 * kCarlaSteerToOurs, small_steer_keep = 0.3;
+  double large_steer = 0.2 * kCarlaSteerToOurs;
   int large_steer_copies = 1;
   bool balance_hlc = true;
   double stationary_keep = 0.2;
@@ -42,13 +50,24 @@ struct PrepareOptions {
   std::uint64_t seed = 0;
   bool skip_bad = false;
   int threads = 0;
+  // The red-light input counts a red light within this many metres of its stop line
+  // (model_inputs.hpp; the paper's ~12 m); 0: anywhere on the route ahead (up to 60 m), as sets
+  // made before. Stored in set.json; the trainer puts it into the model's spec.
+  double red_light_horizon_m = agents::kPaperRedLightHorizonM;
+  // Balance per camera sample on its shifted label (as sets made before) instead of per
+  // observation on the expert's label.
+  bool per_camera_balance = false;
+  // CNN-LSTM windows from an episode's first frame on, older steps repeating that frame (what the
+  // model driver sees after a reset); off: only whole windows, as sets made before.
+  bool start_windows = true;
 };
 
 struct PrepareResult {
   std::int64_t train_samples = 0, val_samples = 0, train_sequences = 0, val_sequences = 0;
   int train_episodes = 0, val_episodes = 0;
-  // Share of samples with |steer| < small_steer among the camera samples before balancing, and
-  // in the final set.
+  // Share of samples whose expert (centre) label has |steer| < small_steer (with
+  // per_camera_balance: whose own label has) among the camera samples before balancing, and in
+  // the final set.
   double small_steer_share_before = 0, small_steer_share_after = 0;
   BadDataReport bad;
 };

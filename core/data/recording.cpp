@@ -40,7 +40,7 @@ void read_log(EpisodeRecord& ep, const RecordingOptions& options, BadDataReport&
     ++line_number;
     if (header) {
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      if (line != log_header())
+      if (line != log_header() && line != log_header_before_light_distance())
         fail(ErrorCode::kFormat,
              path + ":1: the header is not log.csv's (" + std::string(log_header()) + ")");
       header = false;

@@ -40,6 +40,9 @@ std::shared_ptr<const TrainingSet> load_training_set(const std::string& set_dir,
   set->source = resolve_source(json, set_dir, set_path);
   set->width = static_cast<int>(json.at("image_width", set_path).as_int(set_path));
   set->height = static_cast<int>(json.at("image_height", set_path).as_int(set_path));
+  if (json.has("red_light_horizon_m"))
+    set->red_light_horizon_m =
+        json.at("red_light_horizon_m", set_path).as_double(set_path + " red_light_horizon_m");
   RecordingOptions ro;
   ro.skip_bad = skip_bad;
   set->episodes = load_recording(set->source, ro, set->bad);

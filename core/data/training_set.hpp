@@ -13,6 +13,9 @@ namespace e2e::data {
 struct TrainingSet {
   std::string dir, source;
   int width = 0, height = 0;
+  // The red-light input's horizon the set was prepared with (model_inputs.hpp); 0 in sets made
+  // before it was a choice (a red light anywhere on the route ahead).
+  double red_light_horizon_m = 0;
   std::vector<EpisodeRecord> episodes;
   std::vector<IndexItem> samples, sequences;
   BadDataReport bad;

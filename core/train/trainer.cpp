@@ -143,8 +143,16 @@ void Run::report(const std::string& stage, std::uint64_t done, std::uint64_t tot
 }
 
 void Run::open_or_resume() {
-  const nn::ModelSpec spec = nn::resolve_model_spec(c_.model);
+  nn::ModelSpec spec = nn::resolve_model_spec(c_.model);
   set_ = data::load_training_set(c_.set_dir);
+  // The model learns the red-light input as the set defines it; its spec carries the horizon to
+  // the checkpoint, so that the model driver gives the same input.
+  if (spec.red_light_horizon_m > 0 && spec.red_light_horizon_m != set_->red_light_horizon_m)
+    fail(ErrorCode::kInvalidArg,
+         "train: the model spec's red_light_horizon (" + std::to_string(spec.red_light_horizon_m) +
+             " m) is not the set's (" + std::to_string(set_->red_light_horizon_m) + " m, " +
+             c_.set_dir + "/set.json)");
+  spec.red_light_horizon_m = set_->red_light_horizon_m;
   nn::ModelOptions mo;
   mo.seed = c_.seed;
   mo.threads = c_.threads;

@@ -453,7 +453,9 @@ class PrepareParams(C.Structure):
                 ('large_steer_copies', C.c_int32), ('balance_hlc', C.c_int32),
                 ('stationary_keep', C.c_double), ('train_share', C.c_double),
                 ('sequence_length', C.c_int32), ('sequence_interval', C.c_int32),
-                ('seed', C.c_uint64), ('skip_bad', C.c_int32), ('threads', C.c_int32)]
+                ('seed', C.c_uint64), ('skip_bad', C.c_int32), ('threads', C.c_int32),
+                ('red_light_horizon_m', C.c_double), ('per_camera_balance', C.c_int32),
+                ('start_windows', C.c_int32)]
 
 
 class DatasetParams(C.Structure):

@@ -118,13 +118,15 @@ _PREPARE_FIELDS = {
     'small_steer': float, 'small_steer_keep': float, 'large_steer': float,
     'large_steer_copies': int, 'balance_hlc': bool, 'stationary_keep': float,
     'train_share': float, 'sequence_length': int, 'sequence_interval': int, 'seed': int,
-    'skip_bad': bool, 'threads': int,
+    'skip_bad': bool, 'threads': int, 'red_light_horizon_m': float,
+    'per_camera_balance': bool, 'start_windows': bool,
 }
 
 
 def prepare(recording, out, **options):
     """Makes a training set in `out` from a recording; options as e2e_prepare_params_t's fields
-    (side_steer_shift=0.1, small_steer_keep=0.3, seed=0, ...). Returns the summary dict."""
+    (side_steer_shift=0.2, small_steer_keep=0.3, red_light_horizon_m=12, seed=0, ...); an option
+    given as None keeps the library's default. Returns the summary dict."""
     lib = load()
     p = _struct(_capi.PrepareParams, 'e2e_prepare_default_params')
     keep = str(out).encode()
@@ -132,6 +134,8 @@ def prepare(recording, out, **options):
     for key, value in options.items():
         if key not in _PREPARE_FIELDS:
             raise TypeError('prepare() got an unknown option %r' % key)
+        if value is None:
+            continue
         conv = _PREPARE_FIELDS[key]
         setattr(p, key, int(bool(value)) if conv is bool else conv(value))
     return _json_out(lib.e2e_prepare_run, str(recording).encode(), C.byref(p))

@@ -27,13 +27,20 @@ from .evaluate import evaluate
 from .paper_tables import (PAPER_DATASETS, PAPER_LOSSES, completion_table, datasets_table,
                            failures_table, loss_table)
 
-# The scales. tiny: the demo, minutes; small: about 20,000 training observations, a few hours on
-# a 2-core CPU; paper: the paper's dataset sizes and 100 epochs.
+# The scales. tiny: the demo, minutes; small: about 20,000 training observations, 3 and 1 epochs,
+# an hour and a half on a 2-core CPU; medium: the same data, 10 and 5 epochs; paper: the paper's
+# dataset sizes and 100 epochs.
 SCALES = {
     'tiny': dict(train_observations=1200, test_observations=400, cnn_epochs=3, lstm_epochs=3,
                  runs=2, time_limit_s=0.0, train_vehicles=20, test_vehicles=15),
     'small': dict(train_observations=20000, test_observations=4000, cnn_epochs=3,
                   lstm_epochs=1, runs=10, time_limit_s=0.0, train_vehicles=20, test_vehicles=15),
+    # medium: the small recording trained towards convergence of the validation loss (the
+    # models-that-drive issue): resumable across sessions, about 1 h for the CNN and 2 h for the
+    # CNN-LSTM on the 2-core machine (results/medium/README.md has the measured times).
+    'medium': dict(train_observations=20000, test_observations=4000, cnn_epochs=10,
+                   lstm_epochs=5, runs=10, time_limit_s=0.0, train_vehicles=20,
+                   test_vehicles=15),
     'paper': dict(train_observations=117889, test_observations=23173, cnn_epochs=100,
                   lstm_epochs=100, runs=10, time_limit_s=0.0, train_vehicles=20,
                   test_vehicles=15),
@@ -102,11 +109,25 @@ class _Stages:
     def _run(self, label, fn, **kwargs):
         self.log('== %s' % label)
         bar = self.make_bar(label) if self.make_bar else None
+        start = time.monotonic()
         try:
-            return fn(progress=bar, **kwargs)
+            result = fn(progress=bar, **kwargs)
         finally:
             if bar is not None:
                 bar.finish()
+        self.add_time(label, time.monotonic() - start)
+        return result
+
+    def add_time(self, label, seconds):
+        """Adds a stage's wall time (this session's part of it) to OUT/stage_times.json, so that a
+        run resumed over several sessions still knows how long each stage took in all."""
+        path = self.path('stage_times.json')
+        times = {}
+        if os.path.exists(path):
+            with open(path) as f:
+                times = json.load(f)
+        times[label] = round(times.get(label, 0.0) + seconds, 1)
+        write_text_atomic(path, json.dumps(times, indent=1))
 
     def collect(self):
         c = self.config
@@ -139,8 +160,10 @@ class _Stages:
                     sets[name] = json.load(f)
                 continue
             self.log('== prepare %s set' % name)
+            start = time.monotonic()
             sets[name] = prepare(self.path('data', '%s_recording' % name), out,
                                  seed=self.config['seed'], threads=self.threads, **options)
+            self.add_time('prepare %s set' % name, time.monotonic() - start)
         return sets
 
     def train(self, model):
@@ -206,11 +229,20 @@ def reproduce(scale='tiny', out='reproduce', town_train='town1', town_test='town
     evaluations = {agent: stages.evaluate(agent) for agent in AGENTS}
     report = {'scale': scale, 'config': config, 'datasets': datasets, 'sets': sets,
               'training': training, 'test_loss': losses,
-              'elapsed_s_this_session': time.monotonic() - start}
+              'elapsed_s_this_session': time.monotonic() - start,
+              'stage_seconds': _stage_times(out)}
     report.update(evaluations)
     write_text_atomic(os.path.join(out, 'report.json'), json.dumps(report, indent=1))
     write_text_atomic(os.path.join(out, 'report.md'), report_markdown(report))
     return report
+
+
+def _stage_times(out):
+    path = os.path.join(out, 'stage_times.json')
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        return json.load(f)
 
 
 def report_markdown(report):
@@ -242,6 +274,11 @@ def report_markdown(report):
         '| Agent | Driving score |', '| --- | --- |']
     for name, result in ours.items():
         lines.append('| %s | %.3f |' % (name, result['summary']['driving_score_mean']))
+    times = report.get('stage_seconds') or {}
+    if times:
+        lines += ['', '## Wall time per stage (all sessions of this run)', '',
+                  '| Stage | Minutes |', '| --- | --- |']
+        lines += ['| %s | %.1f |' % (label, seconds / 60.0) for label, seconds in times.items()]
     lines += ['', '## Files', '',
               'Loss curves: [cnn/loss.png](cnn/loss.png), [cnn_lstm/loss.png](cnn_lstm/loss.png) '
               '(per epoch: RUN/history.csv). Per agent, the runs, trajectories on the map and a video '

@@ -58,7 +58,9 @@ TEST(SlowAcceptance, TwoThousandObservationsCoverWeathersTrafficCommandsAndLight
     const LogRow& row = ep.rows[it.rows[0]];
     EXPECT_FALSE(row.noise_active);
     const std::string& cam = ep.meta.cameras[static_cast<std::size_t>(it.camera)].name;
-    const double shift = cam == "left" ? 0.1 : cam == "right" ? -0.1 : 0.0;
+    const double shift = cam == "left"    ? o.side_steer_shift
+                         : cam == "right" ? -o.side_steer_shift
+                                          : 0.0;
     EXPECT_NEAR(it.steer, std::clamp(row.steer + shift, -1.0, 1.0), 1e-6);
     ++per_hlc[static_cast<std::size_t>(row.hlc)];
   }
@@ -67,8 +69,11 @@ TEST(SlowAcceptance, TwoThousandObservationsCoverWeathersTrafficCommandsAndLight
   for (const IndexItem& it : set->sequences) {
     const EpisodeRecord& ep = set->episodes[static_cast<std::size_t>(it.episode)];
     ASSERT_EQ(it.rows.size(), 5u);
-    for (std::size_t k = 1; k < 5; ++k)
-      EXPECT_EQ(ep.rows[it.rows[k]].frame - ep.rows[it.rows[k - 1]].frame, 3 * c.frame_stride);
+    for (std::size_t k = 1; k < 5; ++k) {
+      const std::int64_t step = ep.rows[it.rows[k]].frame - ep.rows[it.rows[k - 1]].frame;
+      EXPECT_TRUE(step == 3 * c.frame_stride || (step <= 3 * c.frame_stride && it.rows[k - 1] == 0))
+          << step;
+    }
   }
 }
 

@@ -11,7 +11,8 @@ namespace {
 TEST(LogRow, HeaderHasTheIssuesColumnsInOrder) {
   EXPECT_EQ(log_header(),
             "frame,time_s,town,weather,steer,throttle,brake,speed_kmh,speed_limit_kmh,"
-            "traffic_light,hlc,noise_active,recovery,x,y,yaw,lane_offset_m,route_progress");
+            "traffic_light,hlc,noise_active,recovery,x,y,yaw,lane_offset_m,route_progress,"
+            "light_distance_m");
 }
 
 TEST(LogRow, RoundTripsExactly) {
@@ -34,11 +35,23 @@ TEST(LogRow, RoundTripsExactly) {
   r.yaw = 1.5707963267948966;
   r.lane_offset_m = 0.31;
   r.route_progress = 0.5;
+  r.light_distance_m = 11.75;
   const LogRow back = parse_log_row(format_log_row(r), "log.csv", 2);
   EXPECT_EQ(format_log_row(back), format_log_row(r));
   EXPECT_EQ(back.steer, r.steer);
   EXPECT_EQ(back.hlc, 2);
   EXPECT_TRUE(back.noise_active);
+  EXPECT_EQ(back.light_distance_m, 11.75);
+}
+
+TEST(LogRow, ReadsLogsRecordedBeforeTheLightDistance) {
+  EXPECT_EQ(log_header_before_light_distance(),
+            "frame,time_s,town,weather,steer,throttle,brake,speed_kmh,speed_limit_kmh,"
+            "traffic_light,hlc,noise_active,recovery,x,y,yaw,lane_offset_m,route_progress");
+  const LogRow old =
+      parse_log_row("3,0.15,town1,ClearNoon,0.1,0.5,0,20,30,3,0,0,0,1,2,0.3,0.1,0.2", "f", 2);
+  EXPECT_EQ(old.traffic_light, 3);
+  EXPECT_EQ(old.light_distance_m, -1);  // unknown
 }
 
 TEST(LogRow, NegativeZeroIsWrittenAsZero) {

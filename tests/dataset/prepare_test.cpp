@@ -19,6 +19,10 @@ namespace {
 using testing::fresh_dir;
 using testing::write_synthetic_recording;
 
+const double kShift = PrepareOptions{}.side_steer_shift;
+const double kSmall = PrepareOptions{}.small_steer;
+const double kLarge = PrepareOptions{}.large_steer;
+
 struct Prepared {
   std::string recording, set;
   PrepareResult result;
@@ -72,7 +76,7 @@ TEST(Prepare, SideCamerasCarryShiftedSteering) {
   for (const IndexItem& it : p.loaded->samples) {
     const std::string& cam = camera_of(*p.loaded, it);
     const double recorded = row_of(*p.loaded, it, 0).steer;
-    const double shift = cam == "left" ? 0.1 : cam == "right" ? -0.1 : 0.0;
+    const double shift = cam == "left" ? kShift : cam == "right" ? -kShift : 0.0;
     EXPECT_NEAR(it.steer, std::clamp(recorded + shift, -1.0, 1.0), 1e-6) << cam;
     ++per_camera[cam];
   }
@@ -97,7 +101,8 @@ TEST(Prepare, SteeringBalanceLowersTheShareOfSmallAngles) {
   EXPECT_GT(p.result.small_steer_share_before, 0.15);
   EXPECT_LT(p.result.small_steer_share_after, 0.6 * p.result.small_steer_share_before);
   std::size_t small = 0;
-  for (const IndexItem& it : p.loaded->samples) small += std::abs(it.steer) < 0.05f ? 1 : 0;
+  for (const IndexItem& it : p.loaded->samples)
+    small += std::abs(row_of(*p.loaded, it, 0).steer) < kSmall ? 1 : 0;
   EXPECT_NEAR(static_cast<double>(small) / static_cast<double>(p.loaded->samples.size()),
               p.result.small_steer_share_after, 1e-9);
 }
@@ -110,7 +115,8 @@ TEST(Prepare, LargeAnglesAreDuplicated) {
   const Prepared p = prepare(o);
   std::map<std::tuple<int, std::size_t, int>, int> copies;
   for (const IndexItem& it : p.loaded->samples)
-    if (std::abs(it.steer) > 0.2f) ++copies[{it.episode, it.rows[0], it.camera}];
+    if (std::abs(row_of(*p.loaded, it, 0).steer) > kLarge)
+      ++copies[{it.episode, it.rows[0], it.camera}];
   ASSERT_FALSE(copies.empty());
   for (const auto& [key, n] : copies) EXPECT_EQ(n, 3);
 }
@@ -188,13 +194,110 @@ TEST(Prepare, SequencesAreFiveFramesThreeApartInOneEpisode) {
   ASSERT_FALSE(p.loaded->sequences.empty());
   for (const IndexItem& it : p.loaded->sequences) {
     ASSERT_EQ(it.rows.size(), 5u);
-    for (std::size_t k = 1; k < 5; ++k)
-      EXPECT_EQ(row_of(*p.loaded, it, k).frame - row_of(*p.loaded, it, k - 1).frame, 3);
+    // Three frames apart, or the episode's first frame repeated before it (as the driver does).
+    for (std::size_t k = 1; k < 5; ++k) {
+      const std::int64_t step = row_of(*p.loaded, it, k).frame - row_of(*p.loaded, it, k - 1).frame;
+      if (it.rows[k - 1] == 0) {
+        EXPECT_LE(step, 3);  // from the repeated first frame to the first real step
+      } else {
+        EXPECT_EQ(step, 3);
+      }
+    }
     // The target is the last frame's (camera-corrected) label.
     const std::string& cam = camera_of(*p.loaded, it);
-    const double shift = cam == "left" ? 0.1 : cam == "right" ? -0.1 : 0.0;
+    const double shift = cam == "left" ? kShift : cam == "right" ? -kShift : 0.0;
     EXPECT_NEAR(it.steer, std::clamp(row_of(*p.loaded, it, 4).steer + shift, -1.0, 1.0), 1e-6);
   }
+}
+
+// The model driver's first steps after a reset repeat the first frame; the set has such windows.
+TEST(Prepare, SequencesStartAtTheFirstFrameAsTheDriverSeesThem) {
+  PrepareOptions o;
+  o.augment = false;
+  o.small_steer_keep = o.stationary_keep = 1;
+  o.large_steer_copies = 0;
+  o.balance_hlc = false;
+  o.include_noisy = true;
+  const Prepared p = prepare(o);
+  std::set<std::size_t> targets;  // of episode 0, centre camera
+  for (const IndexItem& it : p.loaded->sequences) {
+    if (it.episode != 0 || camera_of(*p.loaded, it) != "center") continue;
+    targets.insert(it.rows.back());
+    if (it.rows.back() == 4) {
+      EXPECT_EQ(it.rows, (std::vector<std::size_t>{0, 0, 0, 1, 4}));
+    }
+  }
+  for (std::size_t t = 0; t < 13; ++t) EXPECT_TRUE(targets.count(t)) << t;
+
+  o.start_windows = false;
+  o.out.clear();
+  const Prepared whole = prepare(o, p.recording);
+  for (const IndexItem& it : whole.loaded->sequences) EXPECT_GE(it.rows.back(), 12u);
+}
+
+// Balancing decides per observation, on the expert's label: the three cameras stay together.
+TEST(Prepare, AnObservationsCamerasAreKeptTogether) {
+  const Prepared p = prepare();
+  for (const auto* items : {&p.loaded->samples, &p.loaded->sequences}) {
+    std::map<std::pair<int, std::size_t>, std::map<std::string, int>> per_obs;
+    for (const IndexItem& it : *items)
+      ++per_obs[{it.episode, it.rows.back()}][camera_of(*p.loaded, it)];
+    ASSERT_FALSE(per_obs.empty());
+    for (const auto& [obs, cams] : per_obs) {
+      ASSERT_EQ(cams.size(), 3u);
+      EXPECT_EQ(cams.at("left"), cams.at("center"));
+      EXPECT_EQ(cams.at("right"), cams.at("center"));
+    }
+  }
+  // Per camera on the shifted labels (sets made before): a straight frame's side samples are not
+  // small, so they are kept where the centre sample is dropped.
+  PrepareOptions old;
+  old.per_camera_balance = true;
+  const Prepared q = prepare(old, p.recording);
+  std::map<std::pair<int, std::size_t>, std::set<std::string>> cams;
+  for (const IndexItem& it : q.loaded->samples)
+    cams[{it.episode, it.rows.back()}].insert(camera_of(*q.loaded, it));
+  std::size_t sides_without_centre = 0;
+  for (const auto& [obs, c] : cams) sides_without_centre += c.count("center") ? 0 : 1;
+  EXPECT_GT(sides_without_centre, 0u);
+}
+
+TEST(Prepare, TheRedLightHorizonIsStoredAndDefinesTheInput) {
+  const Prepared p = prepare();
+  EXPECT_EQ(p.loaded->red_light_horizon_m, 12.0);
+  const JsonValue v = parse_json(read_file(p.set + "/set.json"), "set.json");
+  EXPECT_EQ(v.at("options", "").at("red_light_horizon_m", "").as_double(""), 12.0);
+  PrepareOptions o;
+  o.red_light_horizon_m = 0;
+  const Prepared old = prepare(o, p.recording);
+  EXPECT_EQ(old.loaded->red_light_horizon_m, 0.0);
+}
+
+TEST(Prepare, AHorizonNeedsTheLoggedLightDistance) {
+  const std::string rec = write_synthetic_recording(fresh_dir("rec"));
+  // Rewrite one episode's log as a recording made before light_distance_m.
+  const std::string log_path = rec + "/ep00000/log.csv";
+  std::string text = read_file(log_path), old;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    const std::string line = text.substr(pos, nl - pos);
+    old += line.substr(0, line.rfind(',')) + "\n";
+    pos = nl + 1;
+  }
+  write_file_atomic(log_path, old);
+  PrepareOptions o;
+  o.out = fresh_dir("set");
+  try {
+    prepare_training_set(rec, o);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kFormat);
+    EXPECT_NE(std::string(e.what()).find("ep00000/log.csv"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("light_distance_m"), std::string::npos) << e.what();
+  }
+  o.red_light_horizon_m = 0;
+  EXPECT_NO_THROW(prepare_training_set(rec, o));
 }
 
 TEST(Prepare, BadOptionsNameTheSetting) {

@@ -66,6 +66,7 @@ inline std::string write_synthetic_recording(const std::string& dir,
       row.speed_kmh = r.chance(o.stationary_share) ? 0.0 : r.uniform(5, 40);
       row.speed_limit_kmh = 30;
       row.traffic_light = static_cast<int>(r.index(4));
+      row.light_distance_m = row.traffic_light != 0 ? (f % 30) * 2.0 : -1.0;
       // Follow lane mostly, then junction commands with left twice as common as the others.
       const double h = r.unit();
       row.hlc = h < 0.6 ? 0 : h < 0.8 ? 1 : h < 0.9 ? 2 : 3;

@@ -75,12 +75,12 @@ typedef struct e2e_prepare_params {
   uint32_t struct_size;
   const char* out;            /* the training set folder (required) */
   int32_t side_cameras;       /* default 1: left/right samples with shifted steering */
-  double side_steer_shift;    /* default 0.1: left +shift, right -shift */
+  double side_steer_shift;    /* default 0.2 (the paper's 0.1 in CARLA's units): left +, right - */
   int32_t augment;            /* default 1: one augmented copy per sample */
   int32_t include_noisy;      /* default 0: frames under noise are left out */
-  double small_steer;         /* |steer| below this is "small"; default 0.05 */
+  double small_steer;         /* |steer| below this is "small"; default 0.1 */
   double small_steer_keep;    /* share of small-steer samples kept; default 0.3 */
-  double large_steer;         /* |steer| above this is "large"; default 0.2 */
+  double large_steer;         /* |steer| above this is "large"; default 0.4 */
   int32_t large_steer_copies; /* extra copies of each large-steer sample; default 1 */
   int32_t balance_hlc;        /* default 1: junction HLCs downsampled to the rarest one */
   double stationary_keep;     /* share of stationary samples kept; default 0.2 */
@@ -90,6 +90,10 @@ typedef struct e2e_prepare_params {
   uint64_t seed;              /* default 0 */
   int32_t skip_bad;           /* default 0 */
   int32_t threads;            /* 0 (default): all cores */
+  /* Appended in ABI 1.x (older callers' shorter structs get the defaults): */
+  double red_light_horizon_m; /* red light input within this of the stop line; default 12; 0: 60 m */
+  int32_t per_camera_balance; /* default 0: balance per observation on the expert's label */
+  int32_t start_windows;      /* default 1: CNN-LSTM windows from an episode's first frame */
 } e2e_prepare_params_t;
 
 E2E_API e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params);

@@ -55,6 +55,16 @@ class LineParser {
     return v;
   }
 
+  // A distance in metres, above 0 and at most 1000.
+  double metres(std::string_view token, const std::string& what) const {
+    double v = 0;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
+    if (ec != std::errc() || end != token.data() + token.size() || !(v > 0.0 && v <= 1000.0))
+      error(what + " must be a number of metres above 0 and at most 1000, got '" +
+            std::string(token) + "'");
+    return v;
+  }
+
   int line() const { return line_; }
 
  private:
@@ -148,7 +158,8 @@ LayerSpec parse_layer(const LineParser& p, const std::vector<std::string_view>& 
     l.units = p.positive(w[1], "lstm units");
   } else {
     p.error("unknown statement '" + std::string(op) +
-            "' (model, image, input, sequence, crop, normalise, conv, relu, flatten, dropout, "
+            "' (model, image, input, sequence, red_light_horizon, crop, normalise, conv, relu, "
+            "flatten, dropout, "
             "concat, dense, lstm, output)");
   }
   return l;
@@ -177,7 +188,8 @@ int ModelSpec::features_per_step() const {
 
 ModelSpec parse_model_spec(std::string_view text) {
   ModelSpec s;
-  bool have_name = false, have_image = false, have_sequence = false, have_output = false;
+  bool have_name = false, have_image = false, have_sequence = false, have_output = false,
+       have_horizon = false;
   std::set<std::string, std::less<>> names;
   int line_no = 0;
   std::size_t pos = 0;
@@ -195,7 +207,8 @@ ModelSpec parse_model_spec(std::string_view text) {
     const LineParser p(line_no, split_words(raw).empty() ? raw : line);
     if (have_output) p.error("nothing may follow the output statement");
     const std::string_view op = w[0];
-    const bool header = op == "model" || op == "image" || op == "input" || op == "sequence";
+    const bool header = op == "model" || op == "image" || op == "input" || op == "sequence" ||
+                        op == "red_light_horizon";
     if (header && !s.layers.empty()) p.error(std::string(op) + " must come before the layers");
     if (op == "model") {
       if (have_name) p.error("model is given twice");
@@ -224,6 +237,11 @@ ModelSpec parse_model_spec(std::string_view text) {
       if (w.size() != 2) p.error("sequence takes the number of time steps");
       s.sequence = p.positive(w[1], "sequence length");
       have_sequence = true;
+    } else if (op == "red_light_horizon") {
+      if (have_horizon) p.error("red_light_horizon is given twice");
+      if (w.size() != 2) p.error("red_light_horizon takes metres, e.g. red_light_horizon 12");
+      s.red_light_horizon_m = p.metres(w[1], "red light horizon");
+      have_horizon = true;
     } else if (op == "output") {
       if (w.size() < 2) p.error("output needs one or more names");
       for (std::size_t i = 1; i < w.size(); ++i) {
@@ -248,6 +266,8 @@ std::string format_model_spec(const ModelSpec& s) {
   o << "image " << s.image_h << "x" << s.image_w << "x" << s.image_c << "\n";
   for (const VectorInput& v : s.vectors) o << "input " << v.name << " " << v.size << "\n";
   if (s.sequence != 1) o << "sequence " << s.sequence << "\n";
+  if (s.red_light_horizon_m > 0)
+    o << "red_light_horizon " << format_number(s.red_light_horizon_m) << "\n";
   for (const LayerSpec& l : s.layers) {
     switch (l.kind) {
       case LayerKind::kCrop:

@@ -5,6 +5,9 @@
 //   image 180x300x3               the camera input: H x W x C bytes (required, once)
 //   input measurements 3          a float vector input per time step (any number, in order)
 //   sequence 5                    time steps per sample (default 1; more needs an lstm)
+//   red_light_horizon 12          the red-light input counts a red light only within this many
+//                                 metres of its stop line (as the training set was prepared; the
+//                                 model driver gives the same); absent: any light on the route
 //   crop top=70                   top= bottom= left= right=
 //   normalise                     x / 255 - 0.5
 //   conv 24 5x5 stride=2 relu     filters, kernel (KxK or K), stride=S or SHxSW, optional relu
@@ -55,6 +58,7 @@ struct ModelSpec {
   int image_h = 0, image_w = 0, image_c = 0;
   std::vector<VectorInput> vectors;
   int sequence = 1;
+  double red_light_horizon_m = 0;  // 0: not given (a red light anywhere on the route ahead)
   std::vector<LayerSpec> layers;
   std::vector<std::string> outputs;
   bool operator==(const ModelSpec&) const = default;

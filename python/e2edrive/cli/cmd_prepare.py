@@ -18,17 +18,27 @@ def register(sub):
     p.add_argument('dir', metavar='DIR', help='the recording (./e2e collect --out DIR)')
     p.add_argument('--out', required=True, metavar='SET')
     p.add_argument('--json', action='store_true', help='print JSON')
-    p.add_argument('--side-shift', type=float, default=0.1, metavar='S',
-                   help='steering added for the left camera, taken for the right (default 0.1)')
+    p.add_argument('--side-shift', type=float, default=None, metavar='S',
+                   help='steering added for the left camera, taken for the right (default 0.2: '
+                        "the paper's 0.1 in CARLA's steering units, whose full lock is twice ours)")
     p.add_argument('--no-side-cameras', action='store_true', help='centre camera only')
     p.add_argument('--no-augment', action='store_true', help='no augmented copies')
     p.add_argument('--include-noisy', action='store_true', help='keep frames under noise')
-    p.add_argument('--small-steer', type=float, default=0.05, metavar='A')
+    p.add_argument('--small-steer', type=float, default=None, metavar='A',
+                   help='|steer| below A is small (default 0.1)')
     p.add_argument('--small-keep', type=float, default=0.3, metavar='P',
-                   help='share of |steer| < A samples kept (default 0.3)')
-    p.add_argument('--large-steer', type=float, default=0.2, metavar='A')
+                   help='share of |steer| < A observations kept (default 0.3)')
+    p.add_argument('--large-steer', type=float, default=None, metavar='A',
+                   help='|steer| above A is large (default 0.4)')
     p.add_argument('--large-copies', type=int, default=1, metavar='N',
-                   help='extra copies of |steer| > A samples (default 1)')
+                   help='extra copies of |steer| > A observations (default 1)')
+    p.add_argument('--red-light-horizon', type=float, default=None, metavar='M',
+                   help='the red-light input is on within M metres of the stop line (default 12, '
+                        "the paper's; 0: the route's light up to 60 m ahead)")
+    p.add_argument('--per-camera-balance', action='store_true',
+                   help='balance each camera sample on its shifted label (as sets made before)')
+    p.add_argument('--no-start-windows', action='store_true',
+                   help='CNN-LSTM windows only once whole (none repeat the first frame)')
     p.add_argument('--no-hlc-balance', action='store_true')
     p.add_argument('--stationary-keep', type=float, default=0.2, metavar='P')
     p.add_argument('--train-share', type=float, default=0.7, metavar='P',
@@ -48,6 +58,9 @@ def _check(args):
         raise UsageError('--train-share must be in (0, 1], got %g' % args.train_share)
     if args.sequence_length < 1 or args.sequence_interval < 1:
         raise UsageError('--sequence-length and --sequence-interval must be at least 1')
+    if args.red_light_horizon is not None and not 0.0 <= args.red_light_horizon <= 1000.0:
+        raise UsageError('--red-light-horizon must be 0..1000 metres, got %g'
+                         % args.red_light_horizon)
     if args.large_copies < 0:
         raise UsageError('--large-copies must not be negative')
 
@@ -61,7 +74,10 @@ def run(args):
                 large_steer_copies=args.large_copies, balance_hlc=not args.no_hlc_balance,
                 stationary_keep=args.stationary_keep, train_share=args.train_share,
                 sequence_length=args.sequence_length, sequence_interval=args.sequence_interval,
-                seed=args.seed, skip_bad=args.skip_bad)
+                seed=args.seed, skip_bad=args.skip_bad,
+                red_light_horizon_m=args.red_light_horizon,
+                per_camera_balance=args.per_camera_balance,
+                start_windows=not args.no_start_windows)
     if args.json:
         print(json.dumps(r))
     else:

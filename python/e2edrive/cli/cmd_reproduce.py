@@ -1,4 +1,4 @@
-"""./e2e reproduce --scale tiny|small|paper --out DIR: the paper's whole experiment. Collects
+"""./e2e reproduce --scale tiny|small|medium|paper --out DIR: the paper's whole experiment. Collects
 expert driving in the training town and a test set in the unseen test town, prepares both, trains
 the CNN and the CNN-LSTM (keeping each one's best-validation epoch), measures their test loss,
 drives the autopilot and both models on the test town's route, and writes DIR/report.md and
