@@ -23,8 +23,12 @@ def test_defaults_are_the_documented_ones():
     c = _defaults(_capi.CollectParams, 'e2e_collect_default_params')
     assert c.town == b'town1' and c.observations == 1000 and c.episode_frames == 400
     assert c.png_compression == 1 and c.jobs == 0 and c.noise_share == 0.2
+    assert c.smooth_stops == 0
     p = _defaults(_capi.PrepareParams, 'e2e_prepare_default_params')
-    assert p.side_steer_shift == 0.1 and p.sequence_length == 5 and p.sequence_interval == 3
+    # The paper's numbers in our steering units (CARLA's full lock is twice ours).
+    assert p.side_steer_shift == 0.2 and p.small_steer == 0.1 and p.large_steer == 0.4
+    assert p.red_light_horizon_m == 12 and p.per_camera_balance == 0 and p.start_windows == 1
+    assert p.sequence_length == 5 and p.sequence_interval == 3
     assert p.train_share == 0.7 and p.augment == 1 and p.include_noisy == 0
     d = _defaults(_capi.DatasetParams, 'e2e_dataset_default_params')
     assert d.split == b'train' and d.batch_size == 32 and d.prefetch == 2 and d.skip_bad == 0

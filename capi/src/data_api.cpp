@@ -58,6 +58,7 @@ e2e_collect_params_t default_collect_params() {
   p.png_threads = c.png_threads;
   p.png_compression = c.png_compression;
   p.shadow_map_size = c.shadow_map_size;
+  p.smooth_stops = c.smooth_stops;
   return p;
 }
 
@@ -94,6 +95,7 @@ e2e::data::CampaignConfig campaign_config(const e2e_collect_params_t& p) {
   c.png_threads = p.png_threads;
   c.png_compression = p.png_compression;
   c.shadow_map_size = p.shadow_map_size;
+  c.smooth_stops = p.smooth_stops != 0;
   c.software_version = kVersion;
   return c;
 }

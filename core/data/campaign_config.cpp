@@ -90,19 +90,19 @@ std::string campaign_identity_json(const CampaignConfig& c) {
   for (const std::string& w : c.weathers)
     weathers += (weathers.size() > 1 ? ", " : "") + json_quote(w);
   for (int v : c.vehicles) vehicles += (vehicles.size() > 1 ? ", " : "") + std::to_string(v);
-  return JsonObject()
-             .add("town", c.town)
-             .add("observations", c.observations)
-             .add_raw("weathers", weathers + "]")
-             .add_raw("vehicles", vehicles + "]")
-             .add("noise_share", c.noise_share)
-             .add("recovery_share", c.recovery_share)
-             .add("seed", c.seed)
-             .add("frame_stride", c.frame_stride)
-             .add("episode_frames", c.episode_frames)
-             .add("route_length_m", campaign_route_length_m(c))
-             .str() +
-         "\n";
+  JsonObject identity;
+  identity.add("town", c.town)
+      .add("observations", c.observations)
+      .add_raw("weathers", weathers + "]")
+      .add_raw("vehicles", vehicles + "]")
+      .add("noise_share", c.noise_share)
+      .add("recovery_share", c.recovery_share)
+      .add("seed", c.seed)
+      .add("frame_stride", c.frame_stride)
+      .add("episode_frames", c.episode_frames)
+      .add("route_length_m", campaign_route_length_m(c));
+  if (c.smooth_stops) identity.add("smooth_stops", true);  // absent in campaigns made before
+  return identity.str() + "\n";
 }
 
 }  // namespace e2e::data

@@ -27,6 +27,9 @@ struct CampaignConfig {
   int png_compression = 1;       // 1: the built-in encoder; 0, 2..9: libpng at that zlib level
   int shadow_map_size = -1;      // -1: the renderer's default; 0: no shadows
   std::string software_version;  // written into every meta.json
+  // The expert's smooth (IDM) stops of old instead of decisive ones (autopilot.hpp), for the
+  // ablation of the models-that-drive issue.
+  bool smooth_stops = false;
 };
 
 struct EpisodePlan {

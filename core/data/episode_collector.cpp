@@ -65,7 +65,9 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
 
   agents::NoiseParams noise;
   noise.enabled = plan.noise;
-  agents::ExpertDriver expert({}, noise);
+  agents::AutopilotParams autopilot;
+  autopilot.decisive_stop = !config_.smooth_stops;
+  agents::ExpertDriver expert(autopilot, noise);
   expert.reset(world_, plan.episode.seed ^ 0x6E6F697365ull);
 
   std::vector<std::span<std::uint8_t>> spans;

@@ -426,7 +426,7 @@ class CollectParams(C.Structure):
                 ('route_length_m', C.c_double), ('out', C.c_char_p), ('jobs', C.c_int32),
                 ('png_threads', C.c_int32), ('png_compression', C.c_int32),
                 ('shadow_map_size', C.c_int32), ('progress', PROGRESS_FN),
-                ('progress_user', C.c_void_p)]
+                ('progress_user', C.c_void_p), ('smooth_stops', C.c_int32)]
 
 
 class CollectResult(C.Structure):

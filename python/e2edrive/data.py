@@ -76,7 +76,7 @@ def _json_out(fn, *args):
 def collect(out, town='town1', observations=1000, weathers=PAPER_WEATHERS, vehicles=(0, 20),
             noise=0.2, recovery=0.2, seed=0, jobs=0, frame_stride=1, episode_frames=400,
             route_length_m=0.0, png_threads=0, png_compression=1, shadow_map_size=-1,
-            progress=None):
+            smooth_stops=False, progress=None):
     """Records (or resumes) a campaign into `out`. Returns a dict with episodes, observations,
     recorded_episodes, recorded_observations, kept_episodes, removed_temporaries, elapsed_s,
     obs_per_s. progress(done, total, message) is called from this thread about 4 times a second."""
@@ -92,6 +92,7 @@ def collect(out, town='town1', observations=1000, weathers=PAPER_WEATHERS, vehic
     p.route_length_m = float(route_length_m)
     p.png_threads, p.png_compression = int(png_threads), int(png_compression)
     p.shadow_map_size = int(shadow_map_size)
+    p.smooth_stops = int(bool(smooth_stops))
     r = _capi.CollectResult()
     r.struct_size = C.sizeof(r)
     with _Cancellable(progress) as cancel:

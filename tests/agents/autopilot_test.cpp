@@ -120,6 +120,57 @@ TEST(Autopilot, StopsForRedAtTheStopLine) {
   EXPECT_EQ(w.counters().count(InfractionKind::kRedLightRun), 0);
 }
 
+// The brake shares of a route with traffic: of the frames in a run of braking that ends at a
+// standstill (a stop for a light, a junction or a car), and at a standstill, how many brake above
+// the model driver's 0.4.
+struct StopShares {
+  int stopping = 0, over = 0;
+  double max_decel = 0;
+};
+StopShares stop_shares(AutopilotParams params) {
+  world::World w;
+  world::EpisodeConfig c;
+  c.town = "town2";
+  c.seed = 100;
+  w.reset(c);
+  Autopilot ap(params);
+  ap.reset(w);
+  StopShares s;
+  std::vector<double> run;  // the brake of the current run of braking frames
+  double v_before = 0;
+  while (!w.done()) {
+    const world::VehicleControl control = ap.control(w);
+    w.step(control);
+    const double v = w.measurements().speed_kmh / 3.6;
+    if (v_before > 0.5) s.max_decel = std::max(s.max_decel, (v_before - v) / w.config().control_dt);
+    v_before = v;
+    if (control.brake > 0) {
+      run.push_back(control.brake);
+      continue;
+    }
+    if (!run.empty() && v < 0.3) {
+      s.stopping += static_cast<int>(run.size());
+      for (double b : run) s.over += b > 0.4 ? 1 : 0;
+    }
+    run.clear();
+  }
+  EXPECT_EQ(w.status(), world::EpisodeStatus::kCompleted);
+  return s;
+}
+
+TEST(Autopilot, StopsDecisivelySoThatTheBrakeCrossesTheDriversThreshold) {
+  const StopShares decisive = stop_shares({});
+  ASSERT_GT(decisive.stopping, 40);
+  EXPECT_GE(decisive.over, 0.95 * decisive.stopping)
+      << decisive.over << " of " << decisive.stopping;
+  EXPECT_LT(decisive.max_decel, 10.5);  // within the tyres
+  AutopilotParams smooth;
+  smooth.decisive_stop = false;
+  const StopShares old = stop_shares(smooth);
+  ASSERT_GT(old.stopping, 40);
+  EXPECT_LT(old.over, 0.5 * old.stopping) << old.over << " of " << old.stopping;
+}
+
 // Autopilot steering with the throttle held: ignores lights and traffic.
 void drive_blind(world::World& w, Autopilot& ap, InfractionKind until, int max_steps) {
   for (int i = 0; i < max_steps && !w.done() && w.counters().count(until) == 0; ++i) {

@@ -188,5 +188,32 @@ TEST(ModelDriver, SingleFrameModelUsesTheCurrentFrameOnly) {
   EXPECT_EQ(driver.last_sequence(), (std::vector<std::int64_t>{2}));
 }
 
+// The red-light input within the spec's horizon only, as the trainer gave it (model_inputs.hpp).
+TEST(ModelDriver, RedLightCountsWithinTheSpecsHorizonOnly) {
+  EXPECT_TRUE(red_light_input(true, 30, 0));  // no horizon: any red on the route
+  EXPECT_TRUE(red_light_input(true, 11.9, 12));
+  EXPECT_FALSE(red_light_input(true, 12.1, 12));
+  EXPECT_FALSE(red_light_input(true, -1, 12));  // unknown distance
+  EXPECT_FALSE(red_light_input(false, 3, 12));
+
+  const std::string spec = std::string(kTinySequenceModel)
+                               .replace(std::string(kTinySequenceModel).find("sequence 5"), 10,
+                                        "sequence 5\nred_light_horizon 12");
+  auto predict = [&](world::LightState light, double distance) {
+    nn::ModelOptions o;
+    o.seed = 3;
+    o.threads = 1;
+    ModelDriver driver(std::make_unique<nn::Model>(nn::resolve_model_spec(spec), o));
+    world::Measurements m = measurements(1);
+    m.light = light;
+    m.light_distance_m = distance;
+    driver.drive(frame(driver.frame_bytes(), 1), m);
+    return driver.last_prediction();
+  };
+  const auto none = predict(world::LightState::kNone, -1);
+  EXPECT_EQ(predict(world::LightState::kRed, 30), none);  // beyond the horizon: not red
+  EXPECT_NE(predict(world::LightState::kRed, 8), none);   // within it: red
+}
+
 }  // namespace
 }  // namespace e2e::agents

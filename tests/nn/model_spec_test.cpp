@@ -65,6 +65,24 @@ TEST(ModelSpec, FormatRoundTrips) {
   EXPECT_NE(format_model_spec(s).find("conv 8 3x5 stride=2x1 relu"), std::string::npos);
 }
 
+TEST(ModelSpec, TheRedLightHorizonRoundTrips) {
+  const ModelSpec s = parse_model_spec(kHead + "red_light_horizon 12.5\nflatten\ndense 3\n");
+  EXPECT_EQ(s.red_light_horizon_m, 12.5);
+  EXPECT_EQ(parse_model_spec(format_model_spec(s)), s);
+  EXPECT_EQ(resolve_model_spec("cnn").red_light_horizon_m, 0);  // not given
+  EXPECT_EQ(format_model_spec(resolve_model_spec("cnn")).find("red_light_horizon"),
+            std::string::npos);
+  for (const char* bad : {"red_light_horizon 0\n", "red_light_horizon x\n",
+                          "red_light_horizon 5\nred_light_horizon 5\n"}) {
+    try {
+      parse_model_spec(kHead + bad + "flatten\ndense 3\n");
+      FAIL() << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("red_light_horizon"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ModelSpec, SyntaxErrorsNameTheLine) {
   auto parse_error = [](const std::string& text) -> std::string {
     try {

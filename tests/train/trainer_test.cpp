@@ -8,6 +8,7 @@
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
 #include "core/data/json_text.hpp"
+#include "core/nn/io/checkpoint.hpp"
 #include "core/train/test_loss.hpp"
 #include "tests/nn/tiny_models.hpp"
 #include "tests/train/train_fixture.hpp"
@@ -232,6 +233,29 @@ TEST(Trainer, TrainsSequenceModelsOnSequences) {
   for (const auto& it : set->sequences) train_sequences += it.train ? 1 : 0;
   EXPECT_EQ(r.train_items, train_sequences);
   EXPECT_EQ(history_rows(run), 1);
+}
+
+// The model learns the red-light input as the set defines it, and its checkpoint says so.
+TEST(Trainer, TheCheckpointCarriesTheSetsRedLightHorizon) {
+  const std::string run = fresh_dir("run");
+  TrainConfig c = tiny_config(run);
+  c.epochs = 1;
+  c.max_batches = 1;
+  train_model(c);
+  EXPECT_EQ(data::load_training_set(tiny_set())->red_light_horizon_m, 12.0);
+  nn::ModelOptions mo;
+  EXPECT_EQ(nn::load_checkpoint(run + "/best.e2e", mo)->spec().red_light_horizon_m, 12.0);
+  // A spec that says otherwise is refused, naming both.
+  TrainConfig other = tiny_config(fresh_dir("other"));
+  other.model =
+      std::string(kSetCnn).insert(std::string(kSetCnn).find("crop"), "red_light_horizon 30\n");
+  try {
+    train_model(other);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidArg);
+    EXPECT_NE(std::string(e.what()).find("red_light_horizon"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Trainer, EarlyStoppingStopsAfterPatienceEpochsWithoutImprovement) {

@@ -32,6 +32,8 @@ typedef struct e2e_collect_params {
   int32_t shadow_map_size;  /* -1 (default): the renderer's; 0: no shadows */
   e2e_progress_fn progress; /* optional; stage "collect", done/total in observations */
   void* progress_user;
+  /* Appended in ABI 1.x (older callers' shorter structs get the defaults): */
+  int32_t smooth_stops; /* default 0: the expert stops decisively (brake >= 0.6); 1: as before */
 } e2e_collect_params_t;
 
 typedef struct e2e_collect_result {

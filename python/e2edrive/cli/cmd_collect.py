@@ -37,6 +37,9 @@ def register(sub):
     p.add_argument('--png-compression', type=int, default=1, metavar='L',
                    help='1 (default): the built-in encoder, fastest; 0, 2..9: libpng at that '
                    'zlib level')
+    p.add_argument('--smooth-stops', action='store_true',
+                   help="the expert's smooth stops of old (brake below the driver's 0.4) instead "
+                        'of decisive ones')
     p.add_argument('--out', required=True, metavar='DIR')
     p.add_argument('--json', action='store_true', help='print the result as JSON')
     p.set_defaults(func=run)
@@ -113,7 +116,8 @@ def run(args):
                          recovery=args.recovery, seed=args.seed, jobs=args.jobs,
                          frame_stride=args.frame_stride, episode_frames=args.episode_frames,
                          route_length_m=args.route_length,
-                         png_compression=args.png_compression, progress=bar)
+                         png_compression=args.png_compression,
+                         smooth_stops=args.smooth_stops, progress=bar)
     finally:
         bar.finish()
     if args.json:
