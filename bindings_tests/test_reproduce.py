@@ -52,6 +52,17 @@ def test_report_holds_the_papers_tables_and_ours(uninterrupted):
         assert (out / model / 'best.e2e').exists()
         assert data['training'][model]['epochs_completed'] == 2
     assert data['datasets']['train']['observations'] == 240
+    # Diagnostics: the training town's result, junction outcomes and offline errors per HLC.
+    for model in ('cnn', 'cnn_lstm'):
+        assert data['training_town'][model]['summary']['runs'] == 1
+        outcomes = data['diagnostics']['junctions'][model][0]
+        assert outcomes and {o['outcome'] for o in outcomes} <= {
+            'passed', 'not_reached', 'wrong_turn', 'stuck', 'collision', 'time_limit',
+            'wrong_turn_before', 'stuck_before', 'collision_before', 'time_limit_before'}
+        offline = data['diagnostics']['offline_test_set'][model]
+        assert offline['by_hlc'] and offline['by_steer']
+        assert all(s['items'] > 0 for s in offline['by_hlc'].values())
+    assert 'outcome at each junction' in report and 'training town' in report
     assert not [p for _, _, files in os.walk(out) for p in files if '.tmp.' in p]
 
 

@@ -192,21 +192,53 @@ class _Stages:
         write_text_atomic(path, json.dumps(losses, indent=1))
         return losses
 
-    def evaluate(self, agent):
+    def evaluate(self, agent, town=None):
+        """The agent on the town's default route (the test town's unless given: then the folder
+        is eval_<agent>_<town>)."""
         c = self.config
-        out = self.path('eval_%s' % agent)
+        out = self.path('eval_%s' % agent if town is None else 'eval_%s_%s' % (agent, town))
+        town = c['town_test'] if town is None else town
         done = os.path.join(out, 'evaluation.json')
         if os.path.exists(done):  # written last, atomically
             with open(done) as f:
                 return json.load(f)
         checkpoint = agent if agent == 'autopilot' else self.path(agent, 'best.e2e')
-        return self._run('evaluate %s in %s (%d runs)' % (agent, c['town_test'], c['runs']),
-                         evaluate, agent=checkpoint, town=c['town_test'], route='default',
+        return self._run('evaluate %s in %s (%d runs)' % (agent, town, c['runs']),
+                         evaluate, agent=checkpoint, town=town, route='default',
                          runs=c['runs'], vehicles=c['test_vehicles'], seed=c['seed'],
                          weathers=c['weathers'], time_limit_s=c['time_limit_s'],
                          brake_threshold=c['brake_threshold'],
                          sequence_interval=c['sequence_interval'], model_threads=self.threads,
                          out=out)
+
+
+    def diagnostics(self, evaluations, training_town):
+        """Junction outcomes of every evaluation and the models' offline errors on the test set
+        by HLC and steering bin (diagnostics.py), kept in OUT/diagnostics.json."""
+        path = self.path('diagnostics.json')
+        if os.path.exists(path):
+            with open(path) as f:
+                return json.load(f)
+        from .diagnostics import junction_outcomes, offline_errors
+        from .map import Map
+        c = self.config
+        maneuvers = {town: Map(town).default_route().maneuvers()
+                     for town in (c['town_test'], c['town_train'])}
+        self.log('== diagnostics')
+        start = time.monotonic()
+        result = {
+            'junctions': {a: junction_outcomes(e, maneuvers[c['town_test']])
+                          for a, e in evaluations.items()},
+            'junctions_training_town': {m: junction_outcomes(e, maneuvers[c['town_train']])
+                                        for m, e in training_town.items()},
+            'offline_test_set': {m: offline_errors(self.path(m, 'best.e2e'),
+                                                   self.path('data', 'test_set'),
+                                                   threads=self.threads or 2)
+                                 for m in MODELS},
+        }
+        write_text_atomic(path, json.dumps(result, indent=1))
+        self.add_time('diagnostics', time.monotonic() - start)
+        return result
 
 
 def reproduce(scale='tiny', out='reproduce', town_train='town1', town_test='town2', seed=0,
@@ -227,8 +259,12 @@ def reproduce(scale='tiny', out='reproduce', town_train='town1', town_test='town
                                              'stopped_early', 'train_items', 'val_items')}
     losses = stages.test_losses()
     evaluations = {agent: stages.evaluate(agent) for agent in AGENTS}
+    # The same checkpoints in the training town: "did not learn" or "does not generalise".
+    training_town = {m: stages.evaluate(m, config['town_train']) for m in MODELS}
+    diagnostics = stages.diagnostics(evaluations, training_town)
     report = {'scale': scale, 'config': config, 'datasets': datasets, 'sets': sets,
-              'training': training, 'test_loss': losses,
+              'training': training, 'test_loss': losses, 'training_town': training_town,
+              'diagnostics': diagnostics,
               'elapsed_s_this_session': time.monotonic() - start,
               'stage_seconds': _stage_times(out)}
     report.update(evaluations)
@@ -274,6 +310,21 @@ def report_markdown(report):
         '| Agent | Driving score |', '| --- | --- |']
     for name, result in ours.items():
         lines.append('| %s | %.3f |' % (name, result['summary']['driving_score_mean']))
+    d = report.get('diagnostics')
+    if d:
+        from .diagnostics import junction_table, offline_table
+        lines += ['', '## Diagnostics', '',
+                  'The same checkpoints in the training town (%s, default route): ' % c['town_train']]
+        lines += ['', completion_table({ROW_NAMES[m]: report['training_town'][m]
+                                        for m in MODELS}), '']
+        for agent in MODELS:
+            lines += ['### %s: outcome at each junction of the route' % ROW_NAMES[agent], '',
+                      'Unseen town (%s):' % c['town_test'], '',
+                      junction_table(d['junctions'][agent]), '',
+                      'Training town (%s):' % c['town_train'], '',
+                      junction_table(d['junctions_training_town'][agent]), '',
+                      '### %s: offline error on the test set by HLC and expert steering'
+                      % ROW_NAMES[agent], '', offline_table(d['offline_test_set'][agent]), '']
     times = report.get('stage_seconds') or {}
     if times:
         lines += ['', '## Wall time per stage (all sessions of this run)', '',
