@@ -55,6 +55,35 @@ std::string number_text(double v) {
   return buf;
 }
 
+// A warm start's checkpoint by its contents (so a moved file still resumes).
+std::string init_identity(const std::string& path) {
+  char crc[16];
+  std::snprintf(crc, sizeof crc, "%08x", nn::crc32(read_file(path)));
+  return std::string("checkpoint crc32 ") + crc;
+}
+
+// Copies the checkpoint's convolutional weights into `model`'s parameters of the same name and
+// shape; Error(kInvalidArg) when none fits (another image size or extractor).
+void warm_start(nn::Model& model, const std::string& path) {
+  const std::unique_ptr<nn::Model> from = nn::load_checkpoint(path, nn::ModelOptions{});
+  nn::ParameterSet& to = model.parameters();
+  int copied = 0;
+  for (std::size_t i = 0; i < to.infos().size(); ++i) {
+    const nn::ParameterInfo& info = to.infos()[i];
+    if (info.name.rfind("conv", 0) != 0) continue;
+    const int j = from->parameters().find(info.name);
+    if (j < 0) continue;
+    const nn::ParameterInfo& src = from->parameters().infos()[static_cast<std::size_t>(j)];
+    if (src.shape != info.shape) continue;
+    std::copy_n(from->parameters().value(j), info.size, to.value(static_cast<int>(i)));
+    ++copied;
+  }
+  if (copied == 0)
+    fail(ErrorCode::kInvalidArg, path + ": the checkpoint has no convolutional layer of the same " +
+                                     "name and shape as the model's (warm start)");
+  to.mark_changed();
+}
+
 // The settings that decide a run's result; a resume must match them all. The set is known by
 // the checksum of the index the model reads, not by its path, so a set moved with its recording
 // still resumes. The thread counts are left out (they change only rounding) and so is the epoch
@@ -65,14 +94,17 @@ std::map<std::string, std::string> run_identity(const TrainConfig& c, const nn::
       model.spec().sequence > 1 ? data::kSequencesFile : data::kSamplesFile;
   char crc[16];
   std::snprintf(crc, sizeof crc, "%08x", nn::crc32(read_file(set.dir + "/" + std::string(file))));
-  return {{"set_index", std::string(file) + " crc32 " + crc},
-          {"model", nn::format_model_spec(model.spec())},
-          {"batch", std::to_string(c.batch_size)},
-          {"seed", std::to_string(c.seed)},
-          {"learning_rate", number_text(c.learning_rate)},
-          {"clip_norm", number_text(c.clip_norm)},
-          {"patience", std::to_string(c.patience)},
-          {"max_batches", std::to_string(c.max_batches)}};
+  std::map<std::string, std::string> identity{{"set_index", std::string(file) + " crc32 " + crc},
+                                              {"model", nn::format_model_spec(model.spec())},
+                                              {"batch", std::to_string(c.batch_size)},
+                                              {"seed", std::to_string(c.seed)},
+                                              {"learning_rate", number_text(c.learning_rate)},
+                                              {"clip_norm", number_text(c.clip_norm)},
+                                              {"patience", std::to_string(c.patience)},
+                                              {"max_batches", std::to_string(c.max_batches)}};
+  // Only warm starts name it: the runs made before resume as they were.
+  if (!c.init_from.empty()) identity["init_from"] = init_identity(c.init_from);
+  return identity;
 }
 
 std::string duration_text(double s) {
@@ -189,6 +221,7 @@ void Run::open_or_resume() {
     state_.identity = identity;
     state_.model_name = spec.name;
     state_.outputs = output_names(*model_);
+    if (!c_.init_from.empty()) warm_start(*model_, c_.init_from);
     std::error_code ec;
     fs::create_directories(layout_.epochs_dir(), ec);
     if (ec)

@@ -30,6 +30,9 @@ struct TrainConfig {
   double learning_rate = 1e-3;
   double clip_norm = 0;          // global L2 gradient clipping; 0: off
   std::int64_t max_batches = 0;  // per epoch and split, for quick runs; 0: all
+  // A warm start: a new run's convolutional layers take the weights of this checkpoint's layers
+  // of the same name and shape (the CNN-LSTM's extractor from a trained CNN); "": none.
+  std::string init_from;
 };
 
 struct TrainResult {

@@ -517,7 +517,8 @@ class TrainParams(C.Structure):
                 ('seed', C.c_uint64), ('threads', C.c_int32), ('reader_threads', C.c_int32),
                 ('resume', C.c_int32), ('patience', C.c_int32), ('learning_rate', C.c_double),
                 ('clip_norm', C.c_double), ('max_batches', C.c_int64),
-                ('progress', PROGRESS_FN), ('progress_user', C.c_void_p)]
+                ('progress', PROGRESS_FN), ('progress_user', C.c_void_p),
+                ('init_from', C.c_char_p)]
 
 
 class TrainResult(C.Structure):

@@ -35,19 +35,22 @@ SCALES = {
                  runs=2, time_limit_s=0.0, train_vehicles=20, test_vehicles=15),
     'small': dict(train_observations=20000, test_observations=4000, cnn_epochs=3,
                   lstm_epochs=1, runs=10, time_limit_s=0.0, train_vehicles=20, test_vehicles=15),
-    # medium: the small recording trained towards convergence of the validation loss (the
-    # models-that-drive issue): resumable across sessions, about 1 h for the CNN and 2 h for the
-    # CNN-LSTM on the 2-core machine (results/medium/README.md has the measured times).
-    'medium': dict(train_observations=20000, test_observations=4000, cnn_epochs=10,
-                   lstm_epochs=5, runs=10, time_limit_s=0.0, train_vehicles=20,
-                   test_vehicles=15),
+    # medium (the models-that-drive issue): 30,000 observations recorded at 10 Hz (every second
+    # 20 Hz step, as CARLA's benchmarks ran; three times the driving of small, whose 20 Hz frames
+    # were nearly alike), 5 CNN epochs, and the CNN-LSTM's extractor warm-started from the trained
+    # CNN for 2 epochs: about 2 hours on the 2-core machine (results/medium/README.md has the
+    # measured times).
+    'medium': dict(train_observations=30000, test_observations=4000, cnn_epochs=5,
+                   lstm_epochs=2, runs=10, time_limit_s=0.0, train_vehicles=20,
+                   test_vehicles=15, frame_stride=2, lstm_init_from_cnn=True),
     'paper': dict(train_observations=117889, test_observations=23173, cnn_epochs=100,
                   lstm_epochs=100, runs=10, time_limit_s=0.0, train_vehicles=20,
                   test_vehicles=15),
 }
 # Settings every scale shares (the paper's section 4, NOTES.md).
 COMMON = dict(weathers=list(PAPER_WEATHERS), noise=0.2, recovery=0.2, episode_frames=400,
-              batch=32, learning_rate=1e-3, brake_threshold=0.4, sequence_interval=3)
+              batch=32, learning_rate=1e-3, brake_threshold=0.4, sequence_interval=3,
+              frame_stride=1, lstm_init_from_cnn=False)
 MODELS = ('cnn', 'cnn_lstm')
 AGENTS = ('autopilot',) + MODELS
 ROW_NAMES = {'autopilot': 'Autopilot (ours)', 'cnn': 'CNN (ours)', 'cnn_lstm': 'CNN-LSTM (ours)'}
@@ -141,7 +144,7 @@ class _Stages:
                           out=self.path('data', '%s_recording' % name), town=town,
                           observations=observations, weathers=c['weathers'], vehicles=vehicles,
                           noise=c['noise'], recovery=c['recovery'], seed=seed, jobs=self.jobs,
-                          episode_frames=c['episode_frames'])
+                          episode_frames=c['episode_frames'], frame_stride=c['frame_stride'])
             result[name] = {'town': town, 'observations': r['observations'],
                             'episodes': r['episodes']}
         return result
@@ -171,7 +174,8 @@ class _Stages:
         c = self.config
         run = self.path(model)
         epochs = c['cnn_epochs'] if model == 'cnn' else c['lstm_epochs']
-        return self._run('train %s (%d epochs)' % (model, epochs), train,
+        init = self.path('cnn', 'best.e2e') if model != 'cnn' and c['lstm_init_from_cnn'] else None
+        return self._run('train %s (%d epochs)' % (model, epochs), train, init_from=init,
                          data=self.path('data', 'train_set'), model=model, out=run, epochs=epochs,
                          batch=c['batch'], seed=c['seed'], threads=self.threads,
                          learning_rate=c['learning_rate'],
@@ -208,7 +212,9 @@ class _Stages:
                          runs=c['runs'], vehicles=c['test_vehicles'], seed=c['seed'],
                          weathers=c['weathers'], time_limit_s=c['time_limit_s'],
                          brake_threshold=c['brake_threshold'],
-                         sequence_interval=c['sequence_interval'], model_threads=self.threads,
+                         # in control steps: the recorded frames are frame_stride steps apart
+                         sequence_interval=c['sequence_interval'] * c['frame_stride'],
+                         model_threads=self.threads,
                          out=out)
 
 

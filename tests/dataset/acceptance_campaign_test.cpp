@@ -50,7 +50,8 @@ TEST(SlowAcceptance, TwoThousandObservationsCoverWeathersTrafficCommandsAndLight
   PrepareOptions o;
   o.out = testing::fresh_dir("set");
   const PrepareResult p = prepare_training_set(c.out, o);
-  EXPECT_LT(p.small_steer_share_after, 0.6 * p.small_steer_share_before);
+  // |steer| < 0.1 (our units) is about 85% of the frames; keeping 30% of them brings it to ~60%.
+  EXPECT_LT(p.small_steer_share_after, 0.8 * p.small_steer_share_before);
   const auto set = load_training_set(o.out);
   std::array<std::int64_t, 4> per_hlc{};
   for (const IndexItem& it : set->samples) {

@@ -258,6 +258,44 @@ TEST(Trainer, TheCheckpointCarriesTheSetsRedLightHorizon) {
   }
 }
 
+// --init-from: the CNN-LSTM's convolutional layers start from a trained CNN's.
+TEST(Trainer, AWarmStartTakesTheConvolutionalWeightsOfTheCheckpoint) {
+  const std::string cnn = fresh_dir("cnn"), lstm = fresh_dir("lstm"), cold = fresh_dir("cold");
+  TrainConfig c = tiny_config(cnn);
+  c.epochs = 1;
+  train_model(c);
+  TrainConfig w = tiny_config(lstm, kSetLstm);
+  w.epochs = 1;
+  w.max_batches = 1;
+  w.learning_rate = 1e-12;  // one step that leaves the weights as they started
+  w.init_from = cnn + "/best.e2e";
+  train_model(w);
+  nn::ModelOptions mo;
+  const auto from = nn::load_checkpoint(cnn + "/best.e2e", mo);
+  const auto warm = nn::load_checkpoint(lstm + "/best.e2e", mo);
+  const int a = from->parameters().find("conv1.weight"),
+            b = warm->parameters().find("conv1.weight");
+  ASSERT_GE(a, 0);
+  ASSERT_GE(b, 0);
+  const std::size_t n = from->parameters().infos()[static_cast<std::size_t>(a)].size;
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_NEAR(warm->parameters().value(b)[i], from->parameters().value(a)[i], 1e-6) << i;
+  TrainConfig k = w;
+  k.out_dir = cold;
+  k.init_from.clear();
+  train_model(k);
+  const auto plain = nn::load_checkpoint(cold + "/best.e2e", mo);
+  EXPECT_NE(plain->parameters().value(b)[0], warm->parameters().value(b)[0]);
+  // A resume must name the same warm start; a checkpoint without a fitting layer is refused.
+  TrainConfig again = w;
+  again.resume = true;
+  again.init_from.clear();
+  EXPECT_THROW(train_model(again), Error);
+  TrainConfig none = tiny_config(fresh_dir("none"));
+  none.init_from = lstm + "/missing.e2e";
+  EXPECT_THROW(train_model(none), Error);
+}
+
 TEST(Trainer, EarlyStoppingStopsAfterPatienceEpochsWithoutImprovement) {
   const std::string run = fresh_dir("run");
   TrainConfig c = tiny_config(run);

@@ -42,6 +42,9 @@ typedef struct e2e_train_params {
                                and validation batches of the run), "train_epoch" per committed epoch
                                (done/total in epochs, the message its summary) */
   void* progress_user;
+  /* Appended in ABI 1.x (older callers' shorter structs get the default): */
+  const char* init_from; /* NULL (default): none; a checkpoint whose convolutional layers a new
+                            run starts from (the CNN-LSTM's extractor from a trained CNN) */
 } e2e_train_params_t;
 
 typedef struct e2e_train_result {

@@ -41,6 +41,9 @@ def register(sub):
                    help='image decoders (0: all cores)')
     p.add_argument('--max-batches', type=int, default=0, metavar='N',
                    help='batches per epoch and split at most, for quick runs (0: all)')
+    p.add_argument('--init-from', metavar='RUN/best.e2e',
+                   help="warm start: a new run's convolutional layers from this checkpoint's (the "
+                        "CNN-LSTM's extractor from a trained CNN)")
     p.add_argument('--json', action='store_true', help='print the result as JSON')
     p.set_defaults(func=run)
 
@@ -67,6 +70,8 @@ def _check(args):
         if getattr(args, name) < low:
             raise UsageError('--%s must be at least %d, got %d'
                              % (name.replace('_', '-'), low, getattr(args, name)))
+    if args.init_from is not None and not os.path.isfile(args.init_from):
+        raise UsageError('--init-from %s: no such checkpoint' % args.init_from)
     if not args.lr > 0:
         raise UsageError('--lr must be positive, got %g' % args.lr)
     if not args.clip_norm >= 0:
@@ -88,7 +93,8 @@ def run(args):
         result = train(args.data, model=spec, out=args.out, epochs=args.epochs, batch=args.batch,
                        seed=args.seed, threads=args.threads, reader_threads=args.reader_threads,
                        resume=args.resume, patience=args.patience, learning_rate=args.lr,
-                       clip_norm=args.clip_norm, max_batches=args.max_batches, progress=bar,
+                       clip_norm=args.clip_norm, max_batches=args.max_batches,
+                       init_from=args.init_from, progress=bar,
                        on_epoch=on_epoch)
     finally:
         bar.finish()
