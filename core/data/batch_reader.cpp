@@ -2,10 +2,13 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "core/agents/model_inputs.hpp"
 #include "core/base/error.hpp"
@@ -34,6 +37,20 @@ BatchReader::BatchReader(std::shared_ptr<const TrainingSet> set, const BatchRead
                                " split has no " + (options_.sequences ? "sequences" : "samples"));
   steps_ = static_cast<int>(items_.front()->rows.size());
   bad_.assign(items_.size(), 0);
+  if (options_.shared_frames) {
+    require(options_.sequences, "dataset: shared frames are for sequences");
+    require(!options_.skip_bad, "dataset: shared frames do not go with skip_bad");
+    require(options_.run_length >= 1 && options_.run_length <= 1024,
+            "dataset: run length must be 1..1024");
+    // The interval between a window's last two steps, as most windows have it.
+    std::map<std::int64_t, std::int64_t> gaps;
+    for (const IndexItem* it : items_)
+      if (it->rows.size() >= 2 && it->rows[it->rows.size() - 2] > 0)
+        ++gaps[static_cast<std::int64_t>(it->rows.back() - it->rows[it->rows.size() - 2])];
+    std::int64_t most = 0;
+    for (const auto& [gap, n] : gaps)
+      if (n > most && gap > 0) most = n, run_gap_ = gap;
+  }
   producer_ = std::thread([this] { produce(); });
 }
 
@@ -62,8 +79,62 @@ std::vector<std::string> BatchReader::skipped_problems() const {
   return skipped_problems_;
 }
 
+void BatchReader::shared_order(int epoch, std::vector<std::size_t>& order,
+                               std::vector<std::size_t>& aug) {
+  // Runs of one episode, camera and kind (plain or augmented) whose targets are a multiple of
+  // the interval apart, in target order.
+  struct Key {
+    int episode, camera, augmented;
+    std::int64_t residue, row;
+    std::size_t item;
+    bool operator<(const Key& o) const {
+      return std::tie(episode, camera, augmented, residue, row, item) <
+             std::tie(o.episode, o.camera, o.augmented, o.residue, o.row, o.item);
+    }
+  };
+  std::vector<Key> keys;
+  keys.reserve(items_.size());
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    const IndexItem& it = *items_[i];
+    const auto row = static_cast<std::int64_t>(it.rows.back());
+    keys.push_back({it.episode, it.camera, it.augment != 0, row % run_gap_, row, i});
+  }
+  std::sort(keys.begin(), keys.end());
+  map::SeededRandom r(options_.seed ^
+                      (0x5851F42D4C957F2Dull * static_cast<std::uint64_t>(epoch + 1)));
+  const std::size_t run = static_cast<std::size_t>(options_.run_length);
+  std::vector<std::pair<std::size_t, std::size_t>> runs;  // [begin, end) into keys
+  for (std::size_t g = 0; g < keys.size();) {
+    std::size_t end = g + 1;
+    auto same = [&](const Key& a, const Key& b) {
+      return a.episode == b.episode && a.camera == b.camera && a.augmented == b.augmented &&
+             a.residue == b.residue;
+    };
+    while (end < keys.size() && same(keys[g], keys[end])) ++end;
+    // The group in runs, the first of a random length so that runs differ from epoch to epoch.
+    std::size_t at = g, first = options_.shuffle ? 1 + r.index(run) : run;
+    while (at < end) {
+      const std::size_t stop = std::min(end, at + first);
+      runs.emplace_back(at, stop);
+      at = stop;
+      first = run;
+    }
+    g = end;
+  }
+  if (options_.shuffle)
+    for (std::size_t i = runs.size(); i > 1; --i) std::swap(runs[i - 1], runs[r.index(i)]);
+  order.clear();
+  aug.clear();
+  for (const auto& [begin, end] : runs)
+    for (std::size_t k = begin; k < end; ++k) {
+      order.push_back(keys[k].item);
+      aug.push_back(keys[begin].item);
+    }
+}
+
 void BatchReader::produce() {
   std::vector<std::size_t> order(items_.size());
+  std::vector<std::size_t> aug;  // shared frames: the item whose augmentation each one takes
   std::size_t pos = order.size();
   int epoch = -1;
   try {
@@ -79,7 +150,9 @@ void BatchReader::produce() {
         ++epoch;
         pos = 0;
         for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-        if (options_.shuffle) {
+        if (options_.shared_frames) {
+          shared_order(epoch, order, aug);
+        } else if (options_.shuffle) {
           map::SeededRandom r(options_.seed ^
                               (0xA24BAED4963EE407ull * static_cast<std::uint64_t>(epoch + 1)));
           for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[r.index(i)]);
@@ -87,9 +160,12 @@ void BatchReader::produce() {
       }
       // The next batch_size items not known to be bad (the shuffle stays that of all items, so
       // skipping does not change which batch a good item lands in within its epoch's order).
-      std::vector<std::size_t> chosen;
+      std::vector<std::size_t> chosen, chosen_aug;
       while (pos < order.size() && chosen.size() < static_cast<std::size_t>(options_.batch_size)) {
-        if (!bad_[order[pos]]) chosen.push_back(order[pos]);
+        if (!bad_[order[pos]]) {
+          chosen.push_back(order[pos]);
+          if (options_.shared_frames) chosen_aug.push_back(aug[pos]);
+        }
         ++pos;
       }
       if (chosen.empty()) continue;  // the rest of the epoch was known to be bad
@@ -102,7 +178,10 @@ void BatchReader::produce() {
         }
       }
       batch.epoch = epoch;
-      fill(batch, chosen);
+      if (options_.shared_frames)
+        fill_shared(batch, chosen, chosen_aug);
+      else
+        fill(batch, chosen);
       std::lock_guard lock(mutex_);
       if (batch.count == 0) {  // every item drawn was bad: nothing to hand out
         spare_.push_back(std::move(batch));
@@ -118,11 +197,92 @@ void BatchReader::produce() {
   }
 }
 
+// Every distinct (episode, camera, row, augmentation) of the chosen windows once, decoded on the
+// team; the windows' steps point at them.
+void BatchReader::fill_shared(Batch& batch, const std::vector<std::size_t>& chosen,
+                              const std::vector<std::size_t>& aug) {
+  struct Frame {
+    const EpisodeRecord* ep;
+    const LogRow* row;
+    int camera, augment;
+    std::uint64_t seed;
+  };
+  const std::size_t n = chosen.size(), steps = static_cast<std::size_t>(steps_);
+  std::map<std::tuple<int, int, std::size_t, int, std::uint64_t>, std::int32_t> index;
+  std::vector<Frame> frames;
+  batch.frame_of.resize(n * steps);
+  batch.targets.resize(n * kTargets);
+  for (std::size_t i = 0; i < n; ++i) {
+    const IndexItem& it = *items_[chosen[i]];
+    const IndexItem& look = *items_[aug[i]];
+    const EpisodeRecord& ep = set_->episodes[static_cast<std::size_t>(it.episode)];
+    for (std::size_t s = 0; s < steps; ++s) {
+      const auto key =
+          std::make_tuple(it.episode, it.camera, it.rows[s], look.augment, look.augment_seed);
+      auto [at, fresh] = index.emplace(key, static_cast<std::int32_t>(frames.size()));
+      if (fresh)
+        frames.push_back({&ep, &ep.rows[it.rows[s]], it.camera, look.augment, look.augment_seed});
+      batch.frame_of[i * steps + s] = at->second;
+    }
+    batch.targets[i * kTargets + 0] = it.steer;
+    batch.targets[i * kTargets + 1] = it.throttle;
+    batch.targets[i * kTargets + 2] = it.brake;
+  }
+  const std::size_t f = frames.size(), bytes = image_bytes();
+  batch.count = static_cast<int>(n);
+  batch.skipped = 0;
+  batch.frames = static_cast<int>(f);
+  batch.images.resize(f * bytes);
+  batch.measurements.resize(f * kMeasurementsPerStep);
+  batch.hlc.resize(f);
+  std::vector<std::string> errors(f);
+  std::vector<char> missing(f, 0);
+  const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::size_t k = 0; k < f; ++k) {
+    const Frame& fr = frames[k];
+    const LogRow& row = *fr.row;
+    agents::model_measurements(
+        row.speed_kmh, row.speed_limit_kmh,
+        agents::red_light_input(row.traffic_light == agents::kRecordedRedLight,
+                                row.light_distance_m, set_->red_light_horizon_m),
+        batch.measurements.data() + k * kMeasurementsPerStep);
+    batch.hlc[k] = row.hlc;
+    const std::string path =
+        fr.ep->dir + "/" +
+        image_file(row.frame, fr.ep->meta.cameras[static_cast<std::size_t>(fr.camera)].name);
+    try {
+      cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+      if (bgr.empty()) {
+        missing[k] = std::filesystem::exists(path) ? 0 : 1;
+        errors[k] = path + (missing[k] ? ": missing image"
+                                       : ": cannot decode the PNG (truncated or corrupt)");
+        continue;
+      }
+      if (bgr.cols != set_->width || bgr.rows != set_->height) {
+        errors[k] = path + ": image is " + std::to_string(bgr.cols) + "x" +
+                    std::to_string(bgr.rows) + ", expected " + std::to_string(set_->width) + "x" +
+                    std::to_string(set_->height);
+        continue;
+      }
+      apply_augmentation(bgr, augmentation_from_id(fr.augment), fr.seed);
+      cv::Mat rgb(set_->height, set_->width, CV_8UC3, batch.images.data() + k * bytes);
+      cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    } catch (const std::exception& e) {
+      errors[k] = path + ": " + e.what();
+    }
+  }
+  for (std::size_t k = 0; k < f; ++k)
+    if (!errors[k].empty()) fail(missing[k] ? ErrorCode::kIo : ErrorCode::kFormat, errors[k]);
+}
+
 void BatchReader::fill(Batch& batch, const std::vector<std::size_t>& chosen) {
   const std::size_t n = chosen.size(), steps = static_cast<std::size_t>(steps_);
   const std::size_t bytes = image_bytes();
   batch.count = static_cast<int>(n);
   batch.skipped = 0;
+  batch.frames = 0;
+  batch.frame_of.clear();
   batch.images.resize(n * steps * bytes);
   batch.measurements.resize(n * steps * kMeasurementsPerStep);
   batch.hlc.resize(n * steps);

@@ -12,6 +12,13 @@
 // batch it was drawn into comes out shorter (Batch::skipped says by how many), the reader counts
 // it once (skipped_items()) and leaves it out of later epochs without reading it again. Only when
 // every item of the split has turned out bad does next() raise the last error.
+//
+// Shared frames (sequences only, not with skip_bad): an epoch is drawn as runs of neighbouring
+// windows (run_length windows of one episode and camera, their targets a sequence interval
+// apart, so that they overlap in all but one frame), the runs in a shuffled order; all windows
+// of a run take the augmentation of its first. A batch then holds each distinct frame once:
+// images F x H x W x 3, measurements F x 3 and hlc F of its F frames, and frame_of B x S, the
+// frame of every step; a trainer runs each frame through the convolutional layers once.
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -39,7 +46,9 @@ struct BatchReaderOptions {
   std::uint64_t seed = 0;
   int threads = 0;  // decoders; 0: all cores
   int prefetch = 2;
-  bool skip_bad = false;  // leave items with a missing or undecodable image out (see above)
+  bool skip_bad = false;       // leave items with a missing or undecodable image out (see above)
+  bool shared_frames = false;  // see above
+  int run_length = 8;          // windows per run with shared frames
 };
 
 struct Batch {
@@ -52,6 +61,10 @@ struct Batch {
   std::vector<float> measurements;
   std::vector<std::int32_t> hlc;
   std::vector<float> targets;
+  // Shared frames: the batch's distinct frames, and each step's frame (count x steps); empty
+  // otherwise (then images and inputs are per step).
+  int frames = 0;
+  std::vector<std::int32_t> frame_of;
 };
 
 class BatchReader {
@@ -81,6 +94,12 @@ class BatchReader {
   // Decodes the items (indices into items_) into the batch; with skip_bad, bad ones are marked
   // in bad_ and compacted away.
   void fill(Batch& batch, const std::vector<std::size_t>& chosen);
+  // Shared frames: this epoch's order of items (runs of neighbouring windows, shuffled), and for
+  // each the item whose augmentation it takes (its run's first).
+  void shared_order(int epoch, std::vector<std::size_t>& order, std::vector<std::size_t>& aug);
+  void fill_shared(Batch& batch, const std::vector<std::size_t>& chosen,
+                   const std::vector<std::size_t>& aug);
+  std::int64_t run_gap_ = 1;  // rows between the targets of overlapping windows
 
   std::shared_ptr<const TrainingSet> set_;
   BatchReaderOptions options_;

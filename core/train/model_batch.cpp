@@ -51,4 +51,22 @@ nn::BatchView model_batch(const data::Batch& batch, int steps, std::vector<float
   return v;
 }
 
+nn::SharedBatchView model_shared_batch(const data::Batch& batch, std::vector<float>& features) {
+  const std::size_t f = static_cast<std::size_t>(batch.frames);
+  features.resize(f * agents::kModelFeatures);
+  for (std::size_t k = 0; k < f; ++k)
+    agents::model_features(batch.measurements.data() + k * data::kMeasurementsPerStep, batch.hlc[k],
+                           features.data() + k * agents::kModelFeatures);
+  nn::SharedBatchView v;
+  v.samples = batch.count;
+  v.frames = batch.frames;
+  v.images = batch.images.data();
+  v.image_bytes = batch.images.size();
+  v.features = features.data();
+  v.feature_count = features.size();
+  v.frame_of = batch.frame_of.data();
+  v.frame_of_count = batch.frame_of.size();
+  return v;
+}
+
 }  // namespace e2e::train

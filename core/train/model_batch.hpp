@@ -20,5 +20,7 @@ std::vector<std::string> output_names(const nn::Model& model);
 
 // Fills `features` (resized) and returns the view of `batch` for the model.
 nn::BatchView model_batch(const data::Batch& batch, int steps, std::vector<float>& features);
+// The same for a batch of shared frames (batch.frames > 0): the features of each frame.
+nn::SharedBatchView model_shared_batch(const data::Batch& batch, std::vector<float>& features);
 
 }  // namespace e2e::train

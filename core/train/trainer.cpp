@@ -104,6 +104,7 @@ std::map<std::string, std::string> run_identity(const TrainConfig& c, const nn::
                                               {"max_batches", std::to_string(c.max_batches)}};
   // Only warm starts name it: the runs made before resume as they were.
   if (!c.init_from.empty()) identity["init_from"] = init_identity(c.init_from);
+  if (c.shared_frames && model.spec().sequence > 1) identity["shared_frames"] = "runs of 8";
   return identity;
 }
 
@@ -268,13 +269,18 @@ void Run::train_epoch(int epoch, OutputLosses& losses) {
   ro.shuffle = true;
   ro.seed = nn::hash_pair(c_.seed, static_cast<std::uint64_t>(epoch));
   ro.threads = c_.reader_threads;
+  ro.shared_frames = c_.shared_frames && ro.sequences;
   data::BatchReader reader(set_, ro);
   data::Batch batch;
   std::vector<float> features;
   for (std::int64_t b = 0; b < train_batches_; ++b) {
     reader.next(batch);
-    model_->train_step(model_batch(batch, reader.steps(), features), batch.targets.data(),
-                       batch.targets.size());
+    if (batch.frames > 0)
+      model_->train_step(model_shared_batch(batch, features), batch.targets.data(),
+                         batch.targets.size());
+    else
+      model_->train_step(model_batch(batch, reader.steps(), features), batch.targets.data(),
+                         batch.targets.size());
     losses.add(model_->last_outputs(), batch.targets.data(), batch.count);
     items_trained_ += batch.count;
     batch_done("epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " batch " +

@@ -33,6 +33,9 @@ struct TrainConfig {
   // A warm start: a new run's convolutional layers take the weights of this checkpoint's layers
   // of the same name and shape (the CNN-LSTM's extractor from a trained CNN); "": none.
   std::string init_from;
+  // CNN-LSTM training on runs of neighbouring windows, each distinct frame through the
+  // convolutional layers once (data/batch_reader.hpp); validation stays per window.
+  bool shared_frames = false;
 };
 
 struct TrainResult {

@@ -88,6 +88,64 @@ TEST(BatchReader, SequencesHaveFiveStepsAndImagesMatchTheFiles) {
   EXPECT_EQ(std::memcmp(rgb.data, b.images.data() + 4 * bytes, bytes), 0);
 }
 
+// Shared frames: every window of the split once per epoch, each distinct frame once per batch,
+// and each step's frame the right image (the synthetic frames' colour names episode and frame).
+TEST(BatchReader, SharedFramesHoldEachDistinctFrameOnce) {
+  PrepareOptions po;
+  po.out = fresh_dir("set");
+  po.augment = false;
+  prepare_training_set(write_synthetic_recording(fresh_dir("rec")), po);
+  const auto set = load_training_set(po.out);
+  BatchReaderOptions o;
+  o.sequences = true;
+  o.shared_frames = true;
+  o.batch_size = 16;
+  BatchReader reader(set, o);
+  const std::size_t bytes = 24 * 40 * 3, steps = 5;
+  Batch b;
+  std::int64_t windows = 0, frames = 0;
+  while (windows < reader.items()) {
+    reader.next(b);
+    ASSERT_EQ(b.epoch, 0);
+    ASSERT_GT(b.frames, 0);
+    ASSERT_EQ(b.frame_of.size(), static_cast<std::size_t>(b.count) * steps);
+    ASSERT_EQ(b.images.size(), static_cast<std::size_t>(b.frames) * bytes);
+    windows += b.count;
+    frames += b.frames;
+    std::vector<int> used(static_cast<std::size_t>(b.frames), 0);
+    for (int i = 0; i < b.count; ++i) {
+      int last_frame = -1, episode = -1;
+      for (std::size_t s = 0; s < steps; ++s) {
+        const std::int32_t f = b.frame_of[static_cast<std::size_t>(i) * steps + s];
+        used[static_cast<std::size_t>(f)] = 1;
+        const std::uint8_t* px = b.images.data() + static_cast<std::size_t>(f) * bytes;  // RGB
+        const int e = (px[2] - 40) / 20;
+        int frame = 0;
+        while (frame < 255 && (frame * 7) % 255 != px[1]) ++frame;
+        if (episode >= 0) {
+          EXPECT_EQ(e, episode);
+        }
+        episode = e;
+        // Three frames apart, or the episode's first repeated before it.
+        if (last_frame > 0) {
+          EXPECT_EQ(frame - last_frame, 3);
+        }
+        last_frame = frame;
+        const EpisodeRecord& ep = set->episodes[static_cast<std::size_t>(e)];
+        EXPECT_FLOAT_EQ(
+            b.measurements[static_cast<std::size_t>(f) * 3],
+            static_cast<float>(ep.rows[static_cast<std::size_t>(frame)].speed_kmh / 100));
+      }
+    }
+    for (int u : used) EXPECT_EQ(u, 1);  // no frame is there for nothing
+  }
+  EXPECT_EQ(windows, reader.items());
+  // Windows three apart share four of their five frames.
+  EXPECT_LT(static_cast<double>(frames), 0.6 * static_cast<double>(windows * 5));
+  reader.next(b);
+  EXPECT_EQ(b.epoch, 1);
+}
+
 TEST(BatchReader, MissingImageSurfacesFromNextNamingTheFile) {
   const std::string set_dir = prepared_set();
   const auto set = load_training_set(set_dir);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -294,6 +295,22 @@ TEST(Trainer, AWarmStartTakesTheConvolutionalWeightsOfTheCheckpoint) {
   TrainConfig none = tiny_config(fresh_dir("none"));
   none.init_from = lstm + "/missing.e2e";
   EXPECT_THROW(train_model(none), Error);
+}
+
+TEST(Trainer, SharedFramesTrainTheSequenceModel) {
+  const std::string run = fresh_dir("run");
+  TrainConfig c = tiny_config(run, kSetLstm);
+  c.epochs = 2;
+  c.shared_frames = true;
+  const TrainResult r = train_model(c);
+  EXPECT_EQ(r.epochs_completed, 2);
+  EXPECT_TRUE(std::isfinite(r.best_val_loss));
+  // Part of the run's identity: a resume without it is refused.
+  TrainConfig plain = c;
+  plain.shared_frames = false;
+  plain.resume = true;
+  plain.epochs = 3;
+  EXPECT_THROW(train_model(plain), Error);
 }
 
 TEST(Trainer, EarlyStoppingStopsAfterPatienceEpochsWithoutImprovement) {

@@ -239,7 +239,10 @@ bool Model::runs_backward(std::size_t i) const {
 
 // The runs of the last forward(), back to front.
 void Model::backward(const BatchView& in) {
-  const RunContext ctx = context(in, true);
+  run_backward(context(in, true));
+}
+
+void Model::run_backward(const RunContext& ctx) {
   for (auto run = runs_.rbegin(); run != runs_.rend(); ++run) {
     const auto [i, j] = *run;
     if (j == i + 1) {
@@ -359,6 +362,112 @@ double Model::evaluate_loss(const BatchView& in, const float* targets, std::size
   check_targets(in.samples, targets, target_count);
   ensure_capacity(in.samples);
   forward(in, false);
+  return mse_loss<float>(in.samples, outputs(), output(), targets, loss_weights_.data(), nullptr);
+}
+
+void Model::check_shared(const SharedBatchView& in) const {
+  if (head_ == layers_.size())
+    fail(ErrorCode::kInvalidArg, "shared frames: model '" + spec_.name + "' has no sequence layer");
+  if (in.samples < 1 || in.frames < 1 || in.frames > in.samples * spec_.sequence)
+    fail(ErrorCode::kInvalidArg,
+         "shared frames: samples must be at least 1 and frames 1..samples x sequence");
+  const std::size_t step_bytes = image_bytes_per_sample() / spec_.sequence;
+  const std::size_t per_step = static_cast<std::size_t>(spec_.features_per_step());
+  const std::size_t frames = static_cast<std::size_t>(in.frames);
+  if (in.images == nullptr || in.image_bytes != frames * step_bytes)
+    fail(ErrorCode::kInvalidArg, "shared frames: images has " + std::to_string(in.image_bytes) +
+                                     " bytes; " + std::to_string(frames) + " frames need " +
+                                     std::to_string(frames * step_bytes));
+  if (in.feature_count != frames * per_step || (per_step > 0 && in.features == nullptr))
+    fail(ErrorCode::kInvalidArg, "shared frames: features has " + std::to_string(in.feature_count) +
+                                     " floats; " + std::to_string(frames) + " frames need " +
+                                     std::to_string(frames * per_step));
+  for (std::size_t i = 0; i < in.feature_count; ++i)
+    if (!std::isfinite(in.features[i]))
+      fail(ErrorCode::kInvalidArg, "shared frames: features[" + std::to_string(i) + "] is " +
+                                       non_finite_name(in.features[i]));
+  const std::size_t steps = static_cast<std::size_t>(in.samples) * spec_.sequence;
+  if (in.frame_of == nullptr || in.frame_of_count != steps)
+    fail(ErrorCode::kInvalidArg,
+         "shared frames: frame_of has " + std::to_string(in.frame_of_count) + " indices; " +
+             std::to_string(in.samples) + " samples x " + std::to_string(spec_.sequence) +
+             " steps need " + std::to_string(steps));
+  for (std::size_t k = 0; k < steps; ++k)
+    if (in.frame_of[k] < 0 || in.frame_of[k] >= in.frames)
+      fail(ErrorCode::kInvalidArg, "shared frames: frame_of[" + std::to_string(k) + "] = " +
+                                       std::to_string(in.frame_of[k]) + " is not a frame (0.." +
+                                       std::to_string(in.frames - 1) + ")");
+}
+
+// The per-step layers on the distinct frames, then the head on the gathered sequences.
+void Model::forward_shared(const SharedBatchView& in, bool training) {
+  RunContext ctx = context(BatchView{}, training);
+  ctx.features = in.features;
+  describe_layers(0, head_, in.frames, in.images, nullptr);
+  plan_runs(0, head_);
+  run_forward(ctx);
+  const std::size_t f = step_feature_size();
+  const std::size_t steps = static_cast<std::size_t>(in.samples) * spec_.sequence;
+  if (gathered_.size() < steps * f + kGemmPad) {
+    gathered_.reset(steps * f + kGemmPad);
+    gathered_grad_.reset(steps * f + kGemmPad);
+  }
+  const float* frame_features = outputs_[head_ - 1];
+  for (std::size_t k = 0; k < steps; ++k)
+    std::memcpy(gathered_.data() + k * f,
+                frame_features + static_cast<std::size_t>(in.frame_of[k]) * f, sizeof(float) * f);
+  describe_layers(head_, layers_.size(), static_cast<int>(steps), nullptr, gathered_.data());
+  layer_data_[head_].dx = gathered_grad_.data();
+  plan_runs(head_, layers_.size());
+  run_forward(ctx);
+}
+
+// The head back to its gathered input, the steps' gradients added onto their frames, then the
+// per-step layers once per frame.
+void Model::backward_shared(const SharedBatchView& in) {
+  RunContext ctx = context(BatchView{}, true);
+  ctx.features = in.features;
+  run_backward(ctx);  // the head's runs, planned last
+  const std::size_t f = step_feature_size();
+  const std::size_t steps = static_cast<std::size_t>(in.samples) * spec_.sequence;
+  float* frame_grads = grads_[head_ - 1];
+  std::memset(frame_grads, 0, sizeof(float) * static_cast<std::size_t>(in.frames) * f);
+  for (std::size_t k = 0; k < steps; ++k) {
+    float* to = frame_grads + static_cast<std::size_t>(in.frame_of[k]) * f;
+    const float* from = gathered_grad_.data() + k * f;
+    for (std::size_t i = 0; i < f; ++i) to[i] += from[i];
+  }
+  plan_runs(0, head_);
+  run_backward(ctx);
+}
+
+double Model::compute_gradients(const SharedBatchView& in, const float* targets,
+                                std::size_t target_count) {
+  check_shared(in);
+  check_targets(in.samples, targets, target_count);
+  ensure_capacity(in.samples);
+  forward_shared(in, true);
+  const double loss = mse_loss<float>(in.samples, outputs(), output(), targets,
+                                      loss_weights_.data(), grads_.back());
+  backward_shared(in);
+  return loss;
+}
+
+double Model::train_step(const SharedBatchView& in, const float* targets,
+                         std::size_t target_count) {
+  const double loss = compute_gradients(in, targets, target_count);
+  last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
+  adam_.step(options_.adam, params_.values(), params_.grads());
+  params_.mark_changed();
+  return loss;
+}
+
+double Model::evaluate_loss(const SharedBatchView& in, const float* targets,
+                            std::size_t target_count) {
+  check_shared(in);
+  check_targets(in.samples, targets, target_count);
+  ensure_capacity(in.samples);
+  forward_shared(in, false);
   return mse_loss<float>(in.samples, outputs(), output(), targets, loss_weights_.data(), nullptr);
 }
 

@@ -34,6 +34,20 @@ struct BatchView {
   std::size_t feature_count = 0;
 };
 
+// Sequences whose steps share frames (the CNN-LSTM's overlapping windows of one episode): the
+// distinct frames (frames x H x W x C bytes, frames x features-per-step floats) and, per sample
+// and step, the frame it takes (frame_of: samples x sequence indices < frames). Each frame runs
+// through the per-step layers once; the gradients of every step that shares it add up there.
+struct SharedBatchView {
+  int samples = 0, frames = 0;
+  const std::uint8_t* images = nullptr;
+  std::size_t image_bytes = 0;
+  const float* features = nullptr;
+  std::size_t feature_count = 0;
+  const std::int32_t* frame_of = nullptr;
+  std::size_t frame_of_count = 0;
+};
+
 class Model {
  public:
   // Builds the layers (Error(kFormat) naming the spec line if they do not fit together) and
@@ -79,6 +93,13 @@ class Model {
   // Forward, MSE and backward only: parameters().grads() then hold d loss / d weights.
   double compute_gradients(const BatchView& in, const float* targets, std::size_t target_count);
   double evaluate_loss(const BatchView& in, const float* targets, std::size_t target_count);
+  // The same on shared frames: equal (to rounding) to the calls on the batch with every step's
+  // frame copied out. Error(kInvalidArg) for a model without a sequence layer, wrong sizes or a
+  // frame index out of range.
+  double train_step(const SharedBatchView& in, const float* targets, std::size_t target_count);
+  double compute_gradients(const SharedBatchView& in, const float* targets,
+                           std::size_t target_count);
+  double evaluate_loss(const SharedBatchView& in, const float* targets, std::size_t target_count);
 
   ParameterSet& parameters() noexcept { return params_; }
   const ParameterSet& parameters() const noexcept { return params_; }
@@ -106,6 +127,10 @@ class Model {
   void forward(const BatchView& in, bool training);
   void run_forward(const RunContext& ctx);
   void backward(const BatchView& in);
+  void check_shared(const SharedBatchView& in) const;
+  void forward_shared(const SharedBatchView& in, bool training);
+  void backward_shared(const SharedBatchView& in);
+  void run_backward(const RunContext& ctx);
   const float* output() const { return outputs_.back(); }
 
   ModelSpec spec_;
@@ -125,6 +150,9 @@ class Model {
   std::vector<float*> outputs_, grads_;
   std::vector<LayerData> layer_data_;  // each layer's buffers for the current batch
   std::vector<std::pair<std::size_t, std::size_t>> runs_;  // [first, last) layers run together
+  // Shared frames: the head's input gathered from the frames' step features, and its gradient
+  // (samples x sequence x step features, with the GEMM's slack).
+  AlignedBuffer<float> gathered_, gathered_grad_;
 };
 
 }  // namespace e2e::nn

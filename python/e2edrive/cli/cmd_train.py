@@ -44,6 +44,9 @@ def register(sub):
     p.add_argument('--init-from', metavar='RUN/best.e2e',
                    help="warm start: a new run's convolutional layers from this checkpoint's (the "
                         "CNN-LSTM's extractor from a trained CNN)")
+    p.add_argument('--shared-frames', action='store_true',
+                   help='cnn_lstm: train on runs of neighbouring windows, each distinct frame '
+                        'through the convolutions once (about 3x fewer CNN passes)')
     p.add_argument('--json', action='store_true', help='print the result as JSON')
     p.set_defaults(func=run)
 
@@ -94,7 +97,7 @@ def run(args):
                        seed=args.seed, threads=args.threads, reader_threads=args.reader_threads,
                        resume=args.resume, patience=args.patience, learning_rate=args.lr,
                        clip_norm=args.clip_norm, max_batches=args.max_batches,
-                       init_from=args.init_from, progress=bar,
+                       init_from=args.init_from, shared_frames=args.shared_frames, progress=bar,
                        on_epoch=on_epoch)
     finally:
         bar.finish()
