@@ -68,6 +68,25 @@ def test_predict_and_train_on_numpy():
         assert m.predict(images[0], np.concatenate(features, -1)[0]).shape == (1, 3)
 
 
+def test_shared_frames_step_equals_the_step_on_copied_out_frames():
+    rng = np.random.RandomState(4)
+    frames = rng.randint(0, 256, (6,) + (12, 16, 3)).astype(np.uint8)
+    frame_features = rng.uniform(0, 1, (6, 7)).astype(np.float32)
+    frame_of = np.array([[i, i + 1, i + 2] for i in range(4)], dtype=np.int32)
+    targets = rng.uniform(-1, 1, (4, 3)).astype(np.float32)
+    with Model(TINY_LSTM, threads=2, seed=5) as a, Model(TINY_LSTM, threads=2, seed=5) as b:
+        for _ in range(3):
+            la = a.train_step_shared(frames, frame_features, frame_of, targets)
+            lb = b.train_step(frames[frame_of], frame_features[frame_of], targets)
+            assert la == pytest.approx(lb, rel=1e-5, abs=1e-7)
+        assert np.allclose(a.predict(frames[frame_of], frame_features[frame_of]),
+                           b.predict(frames[frame_of], frame_features[frame_of]), atol=1e-5)
+        with pytest.raises(E2EError, match='frame_of'):
+            a.train_step_shared(frames, frame_features, frame_of + 3, targets)
+    with Model(TINY, threads=2) as cnn, pytest.raises(E2EError, match='no sequence layer'):
+        cnn.train_step_shared(frames, frame_features, frame_of, targets[:, :3])
+
+
 def test_wrong_shapes_dtypes_and_nan_raise():
     with Model(TINY, threads=1) as m:
         images, features, targets = batch(m, 2)
@@ -219,6 +238,10 @@ def test_cli_bench_reports_the_contract_keys():
                         '0.01', '--json')
     assert rc == 0, err
     assert set(out) == {'latency_ms'} and out['latency_ms'] > 0
+    rc, out, err = _cli('bench', 'train', '--model', 'cnn_lstm', '--shared-frames', '--batch',
+                        '8', '--rounds', '1', '--seconds', '0.01', '--json')
+    assert rc == 0, err
+    assert set(out) == {'samples_per_s'} and out['samples_per_s'] > 0
 
 
 def test_cli_bench_refuses_bad_arguments():

@@ -40,6 +40,30 @@ E2E_API e2e_status_t e2e_model_train_step(e2e_model_t* model, size_t samples, co
   });
 }
 
+E2E_API e2e_status_t e2e_model_train_step_shared(e2e_model_t* model, size_t samples, size_t frames,
+                                                 const uint8_t* images, size_t image_bytes,
+                                                 const float* features, size_t feature_count,
+                                                 const int32_t* frame_of, size_t frame_of_count,
+                                                 const float* targets, size_t target_count,
+                                                 float* loss) {
+  return api_call("e2e_model_train_step_shared", [&] {
+    e2e::nn::Model& m = model_of(model);
+    e2e::require(samples <= 65536 && frames <= 1u << 20,
+                 "e2e_model_train_step_shared: samples or frames too large");
+    e2e::nn::SharedBatchView v;
+    v.samples = static_cast<int>(samples);
+    v.frames = static_cast<int>(frames);
+    v.images = images;
+    v.image_bytes = image_bytes;
+    v.features = features;
+    v.feature_count = feature_count;
+    v.frame_of = frame_of;
+    v.frame_of_count = frame_of_count;
+    const double l = m.train_step(v, targets, target_count);
+    if (loss) *loss = static_cast<float>(l);
+  });
+}
+
 E2E_API e2e_status_t e2e_model_evaluate_loss(e2e_model_t* model, size_t samples,
                                              const uint8_t* images, size_t image_bytes,
                                              const float* features, size_t feature_count,

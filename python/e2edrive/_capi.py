@@ -180,6 +180,9 @@ def _declare_model(lib):
     _fn(lib, 'e2e_model_predict', c_status, VP, S, U8, S, P(F), S, P(F), S, P(S))
     # e2e_status_t e2e_model_train_step(e2e_model_t* model, size_t samples, const uint8_t* images, size_t image_bytes, const float* features, size_t feature_count, const float* targets, size_t target_count, float* loss);
     _fn(lib, 'e2e_model_train_step', c_status, VP, S, U8, S, P(F), S, P(F), S, P(F))
+    # e2e_status_t e2e_model_train_step_shared(e2e_model_t* model, size_t samples, size_t frames, const uint8_t* images, size_t image_bytes, const float* features, size_t feature_count, const int32_t* frame_of, size_t frame_of_count, const float* targets, size_t target_count, float* loss);
+    _fn(lib, 'e2e_model_train_step_shared', c_status, VP, S, S, U8, S, P(F), S, P(C.c_int32), S,
+        P(F), S, P(F))
     # e2e_status_t e2e_model_evaluate_loss(e2e_model_t* model, size_t samples, const uint8_t* images, size_t image_bytes, const float* features, size_t feature_count, const float* targets, size_t target_count, float* loss);
     _fn(lib, 'e2e_model_evaluate_loss', c_status, VP, S, U8, S, P(F), S, P(F), S, P(F))
     # e2e_status_t e2e_model_set_loss_weights(e2e_model_t* model, const float* weights, size_t count);

@@ -169,6 +169,25 @@ class Model(Handle):
                                              t.ctypes.data_as(_F32), t.size, C.byref(loss)))
         return loss.value
 
+    def train_step_shared(self, frames, frame_features, frame_of, targets):
+        """One Adam step of a sequence model on shared frames: frames (F, H, W, C) uint8,
+        frame_features (F, per-step) float32, frame_of (N, sequence) int indices into the frames,
+        targets (N, outputs). Each frame goes through the convolutional layers once; the same as
+        train_step on frames[frame_of]. Returns the loss before the step."""
+        img = np.ascontiguousarray(frames, dtype=np.uint8)
+        f = np.ascontiguousarray(frame_features, dtype=np.float32)
+        idx = np.ascontiguousarray(frame_of, dtype=np.int32)
+        if idx.ndim != 2:
+            raise ValueError('frame_of must be (samples, sequence), got shape %s' % (idx.shape,))
+        n = idx.shape[0]
+        t = self._targets(targets, n)
+        loss = C.c_float()
+        check(self._lib.e2e_model_train_step_shared(
+            self, n, img.shape[0], img.ctypes.data_as(_U8), img.size, f.ctypes.data_as(_F32),
+            f.size, idx.ctypes.data_as(C.POINTER(C.c_int32)), idx.size, t.ctypes.data_as(_F32),
+            t.size, C.byref(loss)))
+        return loss.value
+
     def evaluate_loss(self, images, features, targets):
         """The loss without training."""
         n, img, f = self._batch(images, features)

@@ -96,6 +96,17 @@ E2E_API e2e_status_t e2e_model_train_step(e2e_model_t* model, size_t samples, co
                                           size_t image_bytes, const float* features,
                                           size_t feature_count, const float* targets,
                                           size_t target_count, float* loss);
+/* The same step for a sequence model on shared frames: `frames` distinct frames (images
+ * frames x H x W x C bytes, features frames x per-step floats) and frame_of (samples x sequence
+ * int32 indices < frames): each frame goes through the per-step layers once and the gradients of
+ * the steps that share it add up there; equal to train_step on the batch with every step's frame
+ * copied out. */
+E2E_API e2e_status_t e2e_model_train_step_shared(e2e_model_t* model, size_t samples, size_t frames,
+                                                 const uint8_t* images, size_t image_bytes,
+                                                 const float* features, size_t feature_count,
+                                                 const int32_t* frame_of, size_t frame_of_count,
+                                                 const float* targets, size_t target_count,
+                                                 float* loss);
 /* The loss without training (dropout off). */
 E2E_API e2e_status_t e2e_model_evaluate_loss(e2e_model_t* model, size_t samples,
                                              const uint8_t* images, size_t image_bytes,

@@ -29,6 +29,10 @@ def register(kinds):
         q.add_argument('--seconds', type=float, default=1.5 if kind == 'train' else 0.5,
                        help='minimum length of one timed round')
         q.add_argument('--vs-torch', action='store_true', help='measure PyTorch too')
+        if kind == 'train':
+            q.add_argument('--shared-frames', action='store_true',
+                           help='cnn_lstm: batches as the trainer draws them with shared frames '
+                                '(runs of 8 windows one interval apart: 12 frames per run)')
         q.add_argument('--json', action='store_true', help='print JSON')
         q.set_defaults(func=run_train if kind == 'train' else run_infer)
 
@@ -104,12 +108,33 @@ def _report(args, result, what):
             print('%-20s %.3f%s' % (k, v, what.get(k, '')))
 
 
+def _shared_data(batch, run=8):
+    """A batch of windows in runs of `run` neighbours: window j of a run takes its run's frames
+    j..j+4, so a run of 8 holds 12 distinct frames; (frames, frame features, frame_of)."""
+    rng = np.random.RandomState(0)
+    frame_of, frames = [], 0
+    for start in range(0, batch, run):
+        n = min(run, batch - start)
+        frame_of += [[frames + j + k for k in range(5)] for j in range(n)]
+        frames += n + 4
+    images = rng.randint(0, 256, (frames, 180, 300, 3)).astype(np.uint8)
+    features = rng.uniform(0, 1, (frames, 7)).astype(np.float32)
+    return images, features, np.array(frame_of, dtype=np.int32)
+
+
 def run_train(args):
     _check(args)
     from ..model import Model
+    if getattr(args, 'shared_frames', False) and args.model != 'cnn_lstm':
+        raise UsageError('--shared-frames is for --model cnn_lstm')
     images, features, targets = _data(args.model, args.batch)
     with Model(args.model, threads=args.threads) as m:
-        engines = {'ours': lambda: m.train_step(images, features, targets)}
+        if getattr(args, 'shared_frames', False):
+            frames, frame_features, frame_of = _shared_data(args.batch)
+            engines = {'ours': lambda: m.train_step_shared(frames, frame_features, frame_of,
+                                                           targets)}
+        else:
+            engines = {'ours': lambda: m.train_step(images, features, targets)}
         if args.vs_torch:
             engines['torch'] = _torch_engines(args, images, features, targets, train=True)
         best = _measure(engines, args)
