@@ -37,7 +37,7 @@ TINY_LSTM = TINY_SPEC.replace('input hlc 4\n', 'input hlc 4\nsequence 5\n').repl
     'dense 16 relu\ndropout 0.1\n', 'dense 16\nlstm 6\n').replace('model tiny', 'model tiny_lstm')
 RESULT_KEYS = {'epochs_completed', 'epochs_run', 'best_epoch', 'best_val_loss', 'stopped_early',
                'finished', 'resumed', 'train_items', 'val_items', 'items_per_s', 'elapsed_s',
-               'best'}
+               'best', 'time_s'}
 COLUMNS = ['epoch', 'train_loss', 'train_steer', 'train_throttle', 'train_brake', 'val_loss',
            'val_steer', 'val_throttle', 'val_brake', 'seconds', 'best']
 
@@ -103,6 +103,21 @@ def test_cli_trains_and_writes_the_run_folder(tiny, tmp_path):
             '16', '--out', run, '--max-batches', '3', '--threads', '2', '--resume')
     assert r.returncode == 0, r.stderr
     assert 'already finished' in r.stdout
+
+
+def test_bench_epoch_reports_an_epoch_and_its_parts(tiny):
+    r = cli('bench', 'epoch', '--data', tiny['set'], '--model', 'cnn', '--max-batches', '2',
+            '--threads', '2', '--json')
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert set(out) == {'epoch_s', 'data_s', 'forward_s', 'backward_s', 'optimizer_s',
+                        'validation_s', 'train_items', 'val_items', 'items_per_s', 'model',
+                        'shared_frames', 'threads', 'cpu', 'isa'}
+    assert out['epoch_s'] > 0 and out['forward_s'] > 0 and out['backward_s'] > 0
+    assert out['forward_s'] + out['backward_s'] + out['validation_s'] <= out['epoch_s'] * 1.01
+    assert out['isa'] in ('avx512', 'avx2', 'portable') and out['cpu']
+    r = cli('bench', 'epoch', '--data', str(tiny['root'] / 'nothing'), '--json')
+    assert r.returncode == 2 and 'set.json' in r.stderr
 
 
 def test_api_history_and_test_loss(tiny, tmp_path):

@@ -6,6 +6,7 @@
 
 #include "capi/src/model_handle.hpp"
 #include "core/nn/io/checkpoint.hpp"
+#include "core/nn/kernels/cpu_isa.hpp"
 #include "e2e/e2e.h"
 
 namespace e2e::capi {
@@ -101,6 +102,14 @@ E2E_API e2e_status_t e2e_model_load(const char* path, const e2e_model_params_t* 
 
 E2E_API e2e_status_t e2e_model_destroy(e2e_model_t* model) {
   return api_call("e2e_model_destroy", [&] { delete model; });
+}
+
+E2E_API const char* e2e_nn_isa_name(void) {
+  try {
+    return e2e::nn::isa_name(e2e::nn::active_isa()).data();
+  } catch (...) {
+    return "unknown";
+  }
 }
 
 E2E_API e2e_status_t e2e_model_get_info(const e2e_model_t* model, e2e_model_info_t* out) {

@@ -91,6 +91,11 @@ E2E_API e2e_status_t e2e_train_run(const e2e_train_params_t* params, e2e_train_r
     v.val_items = r.val_items;
     v.items_per_s = r.items_per_s;
     v.elapsed_s = r.elapsed_s;
+    v.data_s = r.data_s;
+    v.forward_s = r.forward_s;
+    v.backward_s = r.backward_s;
+    v.optimizer_s = r.optimizer_s;
+    v.validation_s = r.validation_s;
     write_sized(v, out);
   });
 }

@@ -153,6 +153,7 @@ class Run {
   std::vector<EpochRow> history_;
   bool resumed_ = false;
   int epochs_run_ = 0;
+  TrainResult times_;  // only its *_s parts: where this call's time went
   // Progress in batches, training and validation: per epoch, done (of the run) and done when
   // this call began (for the rate and the ETA).
   std::int64_t train_batches_ = 0, val_batches_ = 0;
@@ -274,13 +275,19 @@ void Run::train_epoch(int epoch, OutputLosses& losses) {
   data::Batch batch;
   std::vector<float> features;
   for (std::int64_t b = 0; b < train_batches_; ++b) {
+    const Clock::time_point wait = Clock::now();
     reader.next(batch);
+    times_.data_s += seconds_since(wait);
     if (batch.frames > 0)
       model_->train_step(model_shared_batch(batch, features), batch.targets.data(),
                          batch.targets.size());
     else
       model_->train_step(model_batch(batch, reader.steps(), features), batch.targets.data(),
                          batch.targets.size());
+    const nn::StepTimes& t = model_->last_step_times();
+    times_.forward_s += t.forward_s;
+    times_.backward_s += t.backward_s;
+    times_.optimizer_s += t.optimizer_s;
     losses.add(model_->last_outputs(), batch.targets.data(), batch.count);
     items_trained_ += batch.count;
     batch_done("epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " batch " +
@@ -360,7 +367,9 @@ TrainResult Run::go() {
     const Clock::time_point t0 = Clock::now();
     OutputLosses train(model_->outputs());
     train_epoch(epoch, train);
+    const Clock::time_point v0 = Clock::now();
     const OutputLosses val = validate(epoch);
+    times_.validation_s += seconds_since(v0);
     commit(epoch, train, val, seconds_since(t0));
     ++epochs_run_;
     const EpochRow& r = history_.back();
@@ -388,6 +397,11 @@ TrainResult Run::result() const {
   r.elapsed_s = seconds_since(start_);
   r.items_per_s = r.elapsed_s > 0 ? static_cast<double>(items_trained_) / r.elapsed_s : 0.0;
   r.outputs = state_.outputs;
+  r.data_s = times_.data_s;
+  r.forward_s = times_.forward_s;
+  r.backward_s = times_.backward_s;
+  r.optimizer_s = times_.optimizer_s;
+  r.validation_s = times_.validation_s;
   return r;
 }
 

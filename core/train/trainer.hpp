@@ -47,6 +47,9 @@ struct TrainResult {
   std::int64_t train_items = 0, val_items = 0;  // in the splits (samples or sequences)
   double items_per_s = 0;                       // training items of this call per second
   double elapsed_s = 0;                         // of this call
+  // Where this call's training time went, in seconds: waiting for the reader's batches, the
+  // model's forward (with the loss), backward and optimiser, and the validation passes.
+  double data_s = 0, forward_s = 0, backward_s = 0, optimizer_s = 0, validation_s = 0;
   std::vector<std::string> outputs;
 };
 

@@ -20,6 +20,24 @@ def __getattr__(name):
     raise AttributeError('module %r has no attribute %r' % (__name__, name))
 
 
+def nn_isa():
+    """The instruction set the network kernels run on here: 'avx512', 'avx2' or 'portable'."""
+    return _load().e2e_nn_isa_name().decode()
+
+
+def cpu_name():
+    """The CPU's model name (Linux: /proc/cpuinfo), for benchmark reports."""
+    try:
+        with open('/proc/cpuinfo') as f:
+            for line in f:
+                if line.startswith('model name'):
+                    return line.split(':', 1)[1].strip()
+    except OSError:
+        pass
+    import platform
+    return platform.processor() or 'unknown'
+
+
 def version():
     """The engine's version string, e.g. '0.1.0'."""
     return _load().e2e_version_string().decode()

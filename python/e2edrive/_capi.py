@@ -27,6 +27,7 @@ def declare(lib):
     _fn(lib, 'e2e_status_string', C.c_char_p, C.c_int)  # const char* e2e_status_string(e2e_status_t);
     _fn(lib, 'e2e_last_error', C.c_char_p)              # const char* e2e_last_error(void);
     _fn(lib, 'e2e_version_string', C.c_char_p)          # const char* e2e_version_string(void);
+    _fn(lib, 'e2e_nn_isa_name', C.c_char_p)             # const char* e2e_nn_isa_name(void);
     _fn(lib, 'e2e_abi_version', C.c_uint32)             # uint32_t e2e_abi_version(void);
     # ---- map (e2e_map.h) ----
     _declare_map(lib)
@@ -530,7 +531,9 @@ class TrainResult(C.Structure):
                 ('epochs_run', C.c_int32), ('best_epoch', C.c_int32),
                 ('stopped_early', C.c_int32), ('finished', C.c_int32), ('resumed', C.c_int32),
                 ('best_val_loss', C.c_double), ('train_items', C.c_int64),
-                ('val_items', C.c_int64), ('items_per_s', C.c_double), ('elapsed_s', C.c_double)]
+                ('val_items', C.c_int64), ('items_per_s', C.c_double), ('elapsed_s', C.c_double),
+                ('data_s', C.c_double), ('forward_s', C.c_double), ('backward_s', C.c_double),
+                ('optimizer_s', C.c_double), ('validation_s', C.c_double)]
 
 
 class TestLossParams(C.Structure):

@@ -136,6 +136,8 @@ def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
             'stopped_early': bool(r.stopped_early), 'finished': bool(r.finished),
             'resumed': bool(r.resumed), 'train_items': r.train_items, 'val_items': r.val_items,
             'items_per_s': r.items_per_s, 'elapsed_s': r.elapsed_s,
+            'time_s': {k: getattr(r, k + '_s') for k in ('data', 'forward', 'backward',
+                                                          'optimizer', 'validation')},
             'best': os.path.join(os.fspath(out), 'best.e2e'), 'history': read_history(out)}
 
 

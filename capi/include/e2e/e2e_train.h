@@ -62,6 +62,9 @@ typedef struct e2e_train_result {
   int64_t val_items;
   double items_per_s; /* training items of this call per second, reading included */
   double elapsed_s;   /* of this call */
+  /* Appended in ABI 1.x: where this call's time went (s): waiting for batches, the model's
+   * forward (with the loss), backward and optimiser, and validation. */
+  double data_s, forward_s, backward_s, optimizer_s, validation_s;
 } e2e_train_result_t;
 
 E2E_API e2e_status_t e2e_train_default_params(e2e_train_params_t* params);

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -21,6 +22,10 @@ constexpr int kMaxThreads = 256;
 int resolve_threads(int threads) {
   if (threads < 0) fail(ErrorCode::kInvalidArg, "threads must be 0 (all cores) or positive");
   return std::min(kMaxThreads, threads == 0 ? std::max(1, omp_get_num_procs()) : threads);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
 const char* non_finite_name(float v) {
@@ -342,18 +347,23 @@ double Model::compute_gradients(const BatchView& in, const float* targets,
   check_batch(in);
   check_targets(in.samples, targets, target_count);
   ensure_capacity(in.samples);
+  const auto t0 = std::chrono::steady_clock::now();
   forward(in, true);
   const double loss = mse_loss<float>(in.samples, outputs(), output(), targets,
                                       loss_weights_.data(), grads_.back());
+  const auto t1 = std::chrono::steady_clock::now();
   backward(in);
+  step_times_ = {std::chrono::duration<double>(t1 - t0).count(), seconds_since(t1), 0.0};
   return loss;
 }
 
 double Model::train_step(const BatchView& in, const float* targets, std::size_t target_count) {
   const double loss = compute_gradients(in, targets, target_count);
+  const auto t = std::chrono::steady_clock::now();
   last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
   adam_.step(options_.adam, params_.values(), params_.grads());
   params_.mark_changed();
+  step_times_.optimizer_s = seconds_since(t);
   return loss;
 }
 
@@ -446,19 +456,24 @@ double Model::compute_gradients(const SharedBatchView& in, const float* targets,
   check_shared(in);
   check_targets(in.samples, targets, target_count);
   ensure_capacity(in.samples);
+  const auto t0 = std::chrono::steady_clock::now();
   forward_shared(in, true);
   const double loss = mse_loss<float>(in.samples, outputs(), output(), targets,
                                       loss_weights_.data(), grads_.back());
+  const auto t1 = std::chrono::steady_clock::now();
   backward_shared(in);
+  step_times_ = {std::chrono::duration<double>(t1 - t0).count(), seconds_since(t1), 0.0};
   return loss;
 }
 
 double Model::train_step(const SharedBatchView& in, const float* targets,
                          std::size_t target_count) {
   const double loss = compute_gradients(in, targets, target_count);
+  const auto t = std::chrono::steady_clock::now();
   last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
   adam_.step(options_.adam, params_.values(), params_.grads());
   params_.mark_changed();
+  step_times_.optimizer_s = seconds_since(t);
   return loss;
 }
 

@@ -48,6 +48,12 @@ struct SharedBatchView {
   std::size_t frame_of_count = 0;
 };
 
+// Wall time of the last train_step / compute_gradients, in seconds: the forward pass (with the
+// loss), the backward pass and the optimiser (clipping and Adam; 0 for compute_gradients).
+struct StepTimes {
+  double forward_s = 0, backward_s = 0, optimizer_s = 0;
+};
+
 class Model {
  public:
   // Builds the layers (Error(kFormat) naming the spec line if they do not fit together) and
@@ -106,6 +112,7 @@ class Model {
   Adam& optimizer() noexcept { return adam_; }
   const Adam& optimizer() const noexcept { return adam_; }
   double last_gradient_norm() const noexcept { return last_gradient_norm_; }
+  const StepTimes& last_step_times() const noexcept { return step_times_; }
   // The predictions of the last predict/train_step/evaluate_loss: samples x outputs floats, valid
   // until the next call (a trainer reads per-output losses from them without a second pass).
   const float* last_outputs() const noexcept { return outputs_.empty() ? nullptr : output(); }
@@ -143,6 +150,7 @@ class Model {
   Adam adam_;
   std::vector<float> loss_weights_;
   double last_gradient_norm_ = 0;
+  StepTimes step_times_;
 
   Arena arena_;
   int capacity_samples_ = 0;
