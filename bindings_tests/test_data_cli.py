@@ -268,3 +268,12 @@ def test_a_set_moved_with_its_recording_still_loads(recording, tmp_path):
     os.rename(str(tmp_path / 'a'), str(tmp_path / 'b'))
     with Dataset(str(tmp_path / 'b' / 'set'), batch_size=4) as ds:
         assert ds.next()[0].shape == (4, 1, 180, 300, 3)
+
+
+def test_expert_signals_script_reads_a_recording(recording):
+    r = subprocess.run([sys.executable, os.path.join(ROOT, 'scripts', 'expert_signals.py'),
+                        recording], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s['frames'] == 80 and s['light_distance_logged']
+    assert 0 <= s['stopping_over_threshold_share'] <= 1 and s['horizon_m'] == 12
