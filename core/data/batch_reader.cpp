@@ -24,6 +24,39 @@ constexpr std::size_t kMaxSkippedProblems = 20;
 
 }  // namespace
 
+// One step of a batch: the row's model measurements and HLC, and the camera image decoded,
+// augmented and converted to RGB into `rgb`. Returns "" or the problem (naming the file), with
+// `missing` set for an image that is not there.
+std::string BatchReader::read_step(const EpisodeRecord& ep, const LogRow& row, int camera,
+                                   int augment, std::uint64_t augment_seed, std::uint8_t* rgb,
+                                   float* measurements, std::int32_t& hlc, char& missing) const {
+  agents::model_measurements(
+      row.speed_kmh, row.speed_limit_kmh,
+      agents::red_light_input(row.traffic_light == agents::kRecordedRedLight, row.light_distance_m,
+                              set_->red_light_horizon_m),
+      measurements);
+  hlc = row.hlc;
+  const std::string path =
+      ep.dir + "/" + image_file(row.frame, ep.meta.cameras[static_cast<std::size_t>(camera)].name);
+  try {
+    cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+    if (bgr.empty()) {
+      missing = std::filesystem::exists(path) ? 0 : 1;
+      return path +
+             (missing ? ": missing image" : ": cannot decode the PNG (truncated or corrupt)");
+    }
+    if (bgr.cols != set_->width || bgr.rows != set_->height)
+      return path + ": image is " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
+             ", expected " + std::to_string(set_->width) + "x" + std::to_string(set_->height);
+    apply_augmentation(bgr, augmentation_from_id(augment), augment_seed);
+    cv::Mat out(set_->height, set_->width, CV_8UC3, rgb);
+    cv::cvtColor(bgr, out, cv::COLOR_BGR2RGB);
+    return {};
+  } catch (const std::exception& e) {
+    return path + ": " + e.what();
+  }
+}
+
 BatchReader::BatchReader(std::shared_ptr<const TrainingSet> set, const BatchReaderOptions& options)
     : set_(std::move(set)), options_(options) {
   require(options_.batch_size >= 1 && options_.batch_size <= 65536,
@@ -241,36 +274,9 @@ void BatchReader::fill_shared(Batch& batch, const std::vector<std::size_t>& chos
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t k = 0; k < f; ++k) {
     const Frame& fr = frames[k];
-    const LogRow& row = *fr.row;
-    agents::model_measurements(
-        row.speed_kmh, row.speed_limit_kmh,
-        agents::red_light_input(row.traffic_light == agents::kRecordedRedLight,
-                                row.light_distance_m, set_->red_light_horizon_m),
-        batch.measurements.data() + k * kMeasurementsPerStep);
-    batch.hlc[k] = row.hlc;
-    const std::string path =
-        fr.ep->dir + "/" +
-        image_file(row.frame, fr.ep->meta.cameras[static_cast<std::size_t>(fr.camera)].name);
-    try {
-      cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-      if (bgr.empty()) {
-        missing[k] = std::filesystem::exists(path) ? 0 : 1;
-        errors[k] = path + (missing[k] ? ": missing image"
-                                       : ": cannot decode the PNG (truncated or corrupt)");
-        continue;
-      }
-      if (bgr.cols != set_->width || bgr.rows != set_->height) {
-        errors[k] = path + ": image is " + std::to_string(bgr.cols) + "x" +
-                    std::to_string(bgr.rows) + ", expected " + std::to_string(set_->width) + "x" +
-                    std::to_string(set_->height);
-        continue;
-      }
-      apply_augmentation(bgr, augmentation_from_id(fr.augment), fr.seed);
-      cv::Mat rgb(set_->height, set_->width, CV_8UC3, batch.images.data() + k * bytes);
-      cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    } catch (const std::exception& e) {
-      errors[k] = path + ": " + e.what();
-    }
+    errors[k] =
+        read_step(*fr.ep, *fr.row, fr.camera, fr.augment, fr.seed, batch.images.data() + k * bytes,
+                  batch.measurements.data() + k * kMeasurementsPerStep, batch.hlc[k], missing[k]);
   }
   for (std::size_t k = 0; k < f; ++k)
     if (!errors[k].empty()) fail(missing[k] ? ErrorCode::kIo : ErrorCode::kFormat, errors[k]);
@@ -294,37 +300,10 @@ void BatchReader::fill(Batch& batch, const std::vector<std::size_t>& chosen) {
   for (std::size_t k = 0; k < n * steps; ++k) {
     const IndexItem& it = *items_[chosen[k / steps]];
     const EpisodeRecord& ep = set_->episodes[static_cast<std::size_t>(it.episode)];
-    const LogRow& row = ep.rows[it.rows[k % steps]];
-    const std::string path =
-        ep.dir + "/" +
-        image_file(row.frame, ep.meta.cameras[static_cast<std::size_t>(it.camera)].name);
-    float* m = batch.measurements.data() + k * kMeasurementsPerStep;
-    agents::model_measurements(
-        row.speed_kmh, row.speed_limit_kmh,
-        agents::red_light_input(row.traffic_light == agents::kRecordedRedLight,
-                                row.light_distance_m, set_->red_light_horizon_m),
-        m);
-    batch.hlc[k] = row.hlc;
-    try {
-      cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-      if (bgr.empty()) {
-        missing[k] = std::filesystem::exists(path) ? 0 : 1;
-        errors[k] = path + (missing[k] ? ": missing image"
-                                       : ": cannot decode the PNG (truncated or corrupt)");
-        continue;
-      }
-      if (bgr.cols != set_->width || bgr.rows != set_->height) {
-        errors[k] = path + ": image is " + std::to_string(bgr.cols) + "x" +
-                    std::to_string(bgr.rows) + ", expected " + std::to_string(set_->width) + "x" +
-                    std::to_string(set_->height);
-        continue;
-      }
-      apply_augmentation(bgr, augmentation_from_id(it.augment), it.augment_seed);
-      cv::Mat rgb(set_->height, set_->width, CV_8UC3, batch.images.data() + k * bytes);
-      cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    } catch (const std::exception& e) {
-      errors[k] = path + ": " + e.what();
-    }
+    errors[k] =
+        read_step(ep, ep.rows[it.rows[k % steps]], it.camera, it.augment, it.augment_seed,
+                  batch.images.data() + k * bytes,
+                  batch.measurements.data() + k * kMeasurementsPerStep, batch.hlc[k], missing[k]);
   }
   if (!options_.skip_bad)
     for (std::size_t k = 0; k < n * steps; ++k)

@@ -97,6 +97,9 @@ class BatchReader {
   // Shared frames: this epoch's order of items (runs of neighbouring windows, shuffled), and for
   // each the item whose augmentation it takes (its run's first).
   void shared_order(int epoch, std::vector<std::size_t>& order, std::vector<std::size_t>& aug);
+  std::string read_step(const EpisodeRecord& ep, const LogRow& row, int camera, int augment,
+                        std::uint64_t augment_seed, std::uint8_t* rgb, float* measurements,
+                        std::int32_t& hlc, char& missing) const;
   void fill_shared(Batch& batch, const std::vector<std::size_t>& chosen,
                    const std::vector<std::size_t>& aug);
   std::int64_t run_gap_ = 1;  // rows between the targets of overlapping windows

@@ -346,24 +346,37 @@ double Model::compute_gradients(const BatchView& in, const float* targets,
                                 std::size_t target_count) {
   check_batch(in);
   check_targets(in.samples, targets, target_count);
-  ensure_capacity(in.samples);
+  return timed_gradients(
+      in.samples, targets, [&] { forward(in, true); }, [&] { backward(in); });
+}
+
+// Forward, loss and backward with their times: the part both kinds of batch share.
+template <typename Forward, typename Backward>
+double Model::timed_gradients(int samples, const float* targets, Forward&& forward_pass,
+                              Backward&& backward_pass) {
+  ensure_capacity(samples);
   const auto t0 = std::chrono::steady_clock::now();
-  forward(in, true);
-  const double loss = mse_loss<float>(in.samples, outputs(), output(), targets,
-                                      loss_weights_.data(), grads_.back());
+  forward_pass();
+  const double loss =
+      mse_loss<float>(samples, outputs(), output(), targets, loss_weights_.data(), grads_.back());
   const auto t1 = std::chrono::steady_clock::now();
-  backward(in);
+  backward_pass();
   step_times_ = {std::chrono::duration<double>(t1 - t0).count(), seconds_since(t1), 0.0};
   return loss;
 }
 
-double Model::train_step(const BatchView& in, const float* targets, std::size_t target_count) {
-  const double loss = compute_gradients(in, targets, target_count);
+// Clipping and one Adam step on the gradients just computed.
+void Model::apply_gradients() {
   const auto t = std::chrono::steady_clock::now();
   last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
   adam_.step(options_.adam, params_.values(), params_.grads());
   params_.mark_changed();
   step_times_.optimizer_s = seconds_since(t);
+}
+
+double Model::train_step(const BatchView& in, const float* targets, std::size_t target_count) {
+  const double loss = compute_gradients(in, targets, target_count);
+  apply_gradients();
   return loss;
 }
 
@@ -455,25 +468,14 @@ double Model::compute_gradients(const SharedBatchView& in, const float* targets,
                                 std::size_t target_count) {
   check_shared(in);
   check_targets(in.samples, targets, target_count);
-  ensure_capacity(in.samples);
-  const auto t0 = std::chrono::steady_clock::now();
-  forward_shared(in, true);
-  const double loss = mse_loss<float>(in.samples, outputs(), output(), targets,
-                                      loss_weights_.data(), grads_.back());
-  const auto t1 = std::chrono::steady_clock::now();
-  backward_shared(in);
-  step_times_ = {std::chrono::duration<double>(t1 - t0).count(), seconds_since(t1), 0.0};
-  return loss;
+  return timed_gradients(
+      in.samples, targets, [&] { forward_shared(in, true); }, [&] { backward_shared(in); });
 }
 
 double Model::train_step(const SharedBatchView& in, const float* targets,
                          std::size_t target_count) {
   const double loss = compute_gradients(in, targets, target_count);
-  const auto t = std::chrono::steady_clock::now();
-  last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
-  adam_.step(options_.adam, params_.values(), params_.grads());
-  params_.mark_changed();
-  step_times_.optimizer_s = seconds_since(t);
+  apply_gradients();
   return loss;
 }
 

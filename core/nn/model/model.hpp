@@ -138,6 +138,10 @@ class Model {
   void forward_shared(const SharedBatchView& in, bool training);
   void backward_shared(const SharedBatchView& in);
   void run_backward(const RunContext& ctx);
+  template <typename Forward, typename Backward>
+  double timed_gradients(int samples, const float* targets, Forward&& forward_pass,
+                         Backward&& backward_pass);
+  void apply_gradients();
   const float* output() const { return outputs_.back(); }
 
   ModelSpec spec_;
