@@ -10,7 +10,9 @@ Prints JSON:
 - stopping frames: the braking frames of every run of braking that ends at a standstill
   (< 1 km/h), and the standstill frames held with the brake, with the share above the threshold;
 - comfort: the largest and the 95th percentile deceleration (m/s^2) and jerk (m/s^3) over moving
-  frames, from the logged speeds and times.
+  frames, from the logged speeds and times;
+- per high-level command, the frames and the share of them steering beyond +/-0.4 (how many hard
+  turns the recording holds: left commands beyond -0.4, right beyond +0.4).
 """
 import argparse
 import csv
@@ -36,6 +38,7 @@ def expert_signals(recording, horizon=12.0, threshold=0.4):
     frames = red = red_moving = near = near_moving = 0
     braking = braking_over = stopping = stopping_over = 0
     decels, jerks = [], []
+    per_hlc = {h: [0, 0] for h in ('1', '2', '3')}  # frames, hard turns
     has_distance = True
     for rows in _episodes(recording):
         frames += len(rows)
@@ -44,6 +47,11 @@ def expert_signals(recording, horizon=12.0, threshold=0.4):
         time = [float(r['time_s']) for r in rows]
         brake = [float(r['brake']) for r in rows]
         for i, r in enumerate(rows):
+            if r['hlc'] in per_hlc:
+                steer = float(r['steer'])
+                per_hlc[r['hlc']][0] += 1
+                per_hlc[r['hlc']][1] += steer < -0.4 if r['hlc'] == '1' else steer > 0.4 \
+                    if r['hlc'] == '2' else abs(steer) > 0.4
             if r['traffic_light'] == '3':
                 red += 1
                 red_moving += speed[i] > 5 / 3.6
@@ -88,6 +96,11 @@ def expert_signals(recording, horizon=12.0, threshold=0.4):
         'threshold': threshold,
         'max_decel_ms2': max(decels, default=0.0), 'p95_decel_ms2': _percentile(decels, 0.95),
         'p99_jerk_ms3': _percentile(jerks, 0.99),
+        'hard_turn_share_by_hlc': {name: share(per_hlc[h][1], per_hlc[h][0])
+                                   for h, name in (('1', 'left'), ('2', 'right'),
+                                                   ('3', 'straight'))},
+        'frames_by_hlc': {name: per_hlc[h][0] for h, name in (('1', 'left'), ('2', 'right'),
+                                                              ('3', 'straight'))},
     }
 
 

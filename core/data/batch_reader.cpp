@@ -83,6 +83,7 @@ BatchReader::BatchReader(std::shared_ptr<const TrainingSet> set, const BatchRead
     std::int64_t most = 0;
     for (const auto& [gap, n] : gaps)
       if (n > most && gap > 0) most = n, run_gap_ = gap;
+    group_windows();
   }
   producer_ = std::thread([this] { produce(); });
 }
@@ -112,10 +113,9 @@ std::vector<std::string> BatchReader::skipped_problems() const {
   return skipped_problems_;
 }
 
-void BatchReader::shared_order(int epoch, std::vector<std::size_t>& order,
-                               std::vector<std::size_t>& aug) {
-  // Runs of one episode, camera and kind (plain or augmented) whose targets are a multiple of
-  // the interval apart, in target order.
+// Runs of one episode, camera and kind (plain or augmented) whose targets are a multiple of the
+// interval apart, in target order: the same every epoch, so sorted once.
+void BatchReader::group_windows() {
   struct Key {
     int episode, camera, augmented;
     std::int64_t residue, row;
@@ -133,17 +133,26 @@ void BatchReader::shared_order(int epoch, std::vector<std::size_t>& order,
     keys.push_back({it.episode, it.camera, it.augment != 0, row % run_gap_, row, i});
   }
   std::sort(keys.begin(), keys.end());
+  grouped_.clear();
+  group_ends_.clear();
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    grouped_.push_back(keys[k].item);
+    const bool last = k + 1 == keys.size() || keys[k + 1].episode != keys[k].episode ||
+                      keys[k + 1].camera != keys[k].camera ||
+                      keys[k + 1].augmented != keys[k].augmented ||
+                      keys[k + 1].residue != keys[k].residue;
+    if (last) group_ends_.push_back(k + 1);
+  }
+}
+
+void BatchReader::shared_order(int epoch, std::vector<std::size_t>& order,
+                               std::vector<std::size_t>& aug) {
   map::SeededRandom r(options_.seed ^
                       (0x5851F42D4C957F2Dull * static_cast<std::uint64_t>(epoch + 1)));
   const std::size_t run = static_cast<std::size_t>(options_.run_length);
-  std::vector<std::pair<std::size_t, std::size_t>> runs;  // [begin, end) into keys
-  for (std::size_t g = 0; g < keys.size();) {
-    std::size_t end = g + 1;
-    auto same = [&](const Key& a, const Key& b) {
-      return a.episode == b.episode && a.camera == b.camera && a.augmented == b.augmented &&
-             a.residue == b.residue;
-    };
-    while (end < keys.size() && same(keys[g], keys[end])) ++end;
+  std::vector<std::pair<std::size_t, std::size_t>> runs;  // [begin, end) into grouped_
+  std::size_t g = 0;
+  for (const std::size_t end : group_ends_) {
     // The group in runs, the first of a random length so that runs differ from epoch to epoch.
     std::size_t at = g, first = options_.shuffle ? 1 + r.index(run) : run;
     while (at < end) {
@@ -160,8 +169,8 @@ void BatchReader::shared_order(int epoch, std::vector<std::size_t>& order,
   aug.clear();
   for (const auto& [begin, end] : runs)
     for (std::size_t k = begin; k < end; ++k) {
-      order.push_back(keys[k].item);
-      aug.push_back(keys[begin].item);
+      order.push_back(grouped_[k]);
+      aug.push_back(grouped_[begin]);
     }
 }
 

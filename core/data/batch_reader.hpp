@@ -102,7 +102,10 @@ class BatchReader {
                         std::int32_t& hlc, char& missing) const;
   void fill_shared(Batch& batch, const std::vector<std::size_t>& chosen,
                    const std::vector<std::size_t>& aug);
+  void group_windows();
   std::int64_t run_gap_ = 1;  // rows between the targets of overlapping windows
+  // Shared frames: the items sorted into groups of overlapping windows, and each group's end.
+  std::vector<std::size_t> grouped_, group_ends_;
 
   std::shared_ptr<const TrainingSet> set_;
   BatchReaderOptions options_;

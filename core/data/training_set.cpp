@@ -29,7 +29,7 @@ std::string resolve_source(const JsonValue& json, const std::string& set_dir,
 
 }  // namespace
 
-std::shared_ptr<const TrainingSet> load_training_set(const std::string& set_dir, bool skip_bad) {
+std::shared_ptr<TrainingSet> load_training_set(const std::string& set_dir, bool skip_bad) {
   namespace fs = std::filesystem;
   auto set = std::make_shared<TrainingSet>();
   set->dir = set_dir;

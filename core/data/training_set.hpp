@@ -23,7 +23,7 @@ struct TrainingSet {
 
 // Error(kIo) naming SET/set.json when it is missing, kFormat with file and line for a malformed
 // index; the recording's own errors as load_recording (images are checked when they are read).
-std::shared_ptr<const TrainingSet> load_training_set(const std::string& set_dir,
-                                                     bool skip_bad = false);
+// Mutable for its first owner (test-loss sets the red-light horizon of the model it tests).
+std::shared_ptr<TrainingSet> load_training_set(const std::string& set_dir, bool skip_bad = false);
 
 }  // namespace e2e::data

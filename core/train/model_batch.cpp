@@ -36,12 +36,21 @@ std::vector<std::string> output_names(const nn::Model& model) {
   return names;
 }
 
-nn::BatchView model_batch(const data::Batch& batch, int steps, std::vector<float>& features) {
-  const std::size_t n = static_cast<std::size_t>(batch.count) * static_cast<std::size_t>(steps);
+namespace {
+
+// The seven inputs of each of the batch's first n steps (or frames).
+void fill_features(const data::Batch& batch, std::size_t n, std::vector<float>& features) {
   features.resize(n * agents::kModelFeatures);
   for (std::size_t k = 0; k < n; ++k)
     agents::model_features(batch.measurements.data() + k * data::kMeasurementsPerStep, batch.hlc[k],
                            features.data() + k * agents::kModelFeatures);
+}
+
+}  // namespace
+
+nn::BatchView model_batch(const data::Batch& batch, int steps, std::vector<float>& features) {
+  fill_features(batch, static_cast<std::size_t>(batch.count) * static_cast<std::size_t>(steps),
+                features);
   nn::BatchView v;
   v.samples = batch.count;
   v.images = batch.images.data();
@@ -52,11 +61,7 @@ nn::BatchView model_batch(const data::Batch& batch, int steps, std::vector<float
 }
 
 nn::SharedBatchView model_shared_batch(const data::Batch& batch, std::vector<float>& features) {
-  const std::size_t f = static_cast<std::size_t>(batch.frames);
-  features.resize(f * agents::kModelFeatures);
-  for (std::size_t k = 0; k < f; ++k)
-    agents::model_features(batch.measurements.data() + k * data::kMeasurementsPerStep, batch.hlc[k],
-                           features.data() + k * agents::kModelFeatures);
+  fill_features(batch, static_cast<std::size_t>(batch.frames), features);
   nn::SharedBatchView v;
   v.samples = batch.count;
   v.frames = batch.frames;

@@ -24,9 +24,9 @@ TestLossResult test_loss(const std::string& checkpoint, const std::string& set_d
   const std::unique_ptr<nn::Model> model = nn::load_checkpoint(checkpoint, mo);
   // The red-light input as the model was trained on it (and as the model driver gives it),
   // whatever horizon the test set was prepared with.
-  auto with_model_inputs = std::make_shared<data::TrainingSet>(*data::load_training_set(set_dir));
-  with_model_inputs->red_light_horizon_m = model->spec().red_light_horizon_m;
-  const std::shared_ptr<const data::TrainingSet> set = std::move(with_model_inputs);
+  const std::shared_ptr<data::TrainingSet> loaded = data::load_training_set(set_dir);
+  loaded->red_light_horizon_m = model->spec().red_light_horizon_m;
+  const std::shared_ptr<const data::TrainingSet> set = loaded;
   const std::string kind = model->spec().sequence > 1 ? "sequences" : "samples";
 
   // The splits to pass over; "all" leaves out an empty one.

@@ -11,6 +11,7 @@
     python3 -m e2edrive.diagnostics RUN/best.e2e SET      prints offline_errors as JSON
 """
 import json
+import os
 import sys
 
 HLCS = ('follow_lane', 'left', 'right', 'straight')
@@ -97,7 +98,6 @@ def offline_errors(checkpoint, set_dir, threads=2, batch_size=64):
         s[4] += float(targets[mask, 0].sum())
         s[5] += float(np.abs(pred[mask, 2] - targets[mask, 2]).sum())
 
-    import os
     with open(os.path.join(set_dir, 'set.json')) as f:
         summary = json.load(f)['summary']
     for split in ('train', 'val'):

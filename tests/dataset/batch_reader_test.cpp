@@ -146,6 +146,32 @@ TEST(BatchReader, SharedFramesHoldEachDistinctFrameOnce) {
   EXPECT_EQ(b.epoch, 1);
 }
 
+// The red-light input is on for a red light within the set's horizon only (12 m by default).
+TEST(BatchReader, RedLightInputFollowsTheSetsHorizon) {
+  const auto set = load_training_set(prepared_set());
+  ASSERT_EQ(set->red_light_horizon_m, 12.0);
+  BatchReaderOptions o;
+  o.batch_size = 4096;  // the whole split in one batch
+  o.shuffle = false;
+  BatchReader reader(set, o);
+  std::vector<const IndexItem*> train;
+  for (const IndexItem& it : set->samples)
+    if (it.train) train.push_back(&it);
+  Batch b;
+  reader.next(b);
+  int on = 0, red_beyond = 0;
+  for (int i = 0; i < b.count; ++i) {
+    const IndexItem& it = *train[static_cast<std::size_t>(i)];
+    const LogRow& row = set->episodes[static_cast<std::size_t>(it.episode)].rows[it.rows[0]];
+    const bool want = row.traffic_light == 3 && row.light_distance_m <= 12.0;
+    EXPECT_EQ(b.measurements[static_cast<std::size_t>(i) * 3 + 2], want ? 1.0f : 0.0f) << i;
+    on += want ? 1 : 0;
+    red_beyond += row.traffic_light == 3 && row.light_distance_m > 12.0 ? 1 : 0;
+  }
+  EXPECT_GT(on, 0);
+  EXPECT_GT(red_beyond, 0);  // red lights further away are there, and read as 0
+}
+
 TEST(BatchReader, MissingImageSurfacesFromNextNamingTheFile) {
   const std::string set_dir = prepared_set();
   const auto set = load_training_set(set_dir);

@@ -262,7 +262,7 @@ TEST(Prepare, AnObservationsCamerasAreKeptTogether) {
   EXPECT_GT(sides_without_centre, 0u);
 }
 
-TEST(Prepare, TheRedLightHorizonIsStoredAndDefinesTheInput) {
+TEST(Prepare, TheRedLightHorizonIsStoredInTheSet) {
   const Prepared p = prepare();
   EXPECT_EQ(p.loaded->red_light_horizon_m, 12.0);
   const JsonValue v = parse_json(read_file(p.set + "/set.json"), "set.json");
