@@ -68,6 +68,22 @@ def test_predict_and_train_on_numpy():
         assert m.predict(images[0], np.concatenate(features, -1)[0]).shape == (1, 3)
 
 
+def test_layer_profile_counts_flops_while_on():
+    with Model(TINY, threads=2, seed=3) as m:
+        images, features, targets = batch(m, 4)
+        m.set_profiling(True)
+        m.train_step(images, features, targets)
+        m.set_profiling(False)
+        m.train_step(images, features, targets)  # not gathered
+        profile = {e['name']: e for e in m.layer_profile()}
+        assert list(profile)[:2] == ['crop1', 'conv1']  # the normalisation is folded into the crop
+        # 4 images, 4 x 7 pixels of 4 filters over a 27-value patch; no input gradient.
+        assert profile['conv1']['forward_flops'] == 2 * 4 * 28 * 4 * 27
+        assert profile['conv1']['backward_flops'] == profile['conv1']['forward_flops']
+        assert profile['conv2']['backward_flops'] == 2 * profile['conv2']['forward_flops']
+        assert profile['conv1']['forward_s'] > 0 and profile['crop1']['forward_flops'] == 0
+
+
 def test_shared_frames_step_equals_the_step_on_copied_out_frames():
     rng = np.random.RandomState(4)
     frames = rng.randint(0, 256, (6,) + (12, 16, 3)).astype(np.uint8)
@@ -232,16 +248,24 @@ def test_cli_bench_reports_the_contract_keys():
     rc, out, err = _cli('bench', 'train', '--model', 'cnn', '--batch', '2', '--rounds', '1',
                         '--seconds', '0.01', '--vs-torch', '--json')
     assert rc == 0, err
-    assert set(out) == {'samples_per_s', 'torch_samples_per_s', 'speedup'}
+    assert set(out) == {'samples_per_s', 'torch_samples_per_s', 'speedup', 'threads', 'cpu', 'isa'}
     assert out['samples_per_s'] > 0 and out['speedup'] > 0
+    assert out['isa'] in ('avx512', 'avx2', 'portable')
+    rc, out, err = _cli('bench', 'train', '--model', 'cnn', '--batch', '2', '--rounds', '1',
+                        '--seconds', '0.01', '--profile', '--clock-ghz', '2.0', '--json')
+    assert rc == 0, err
+    p = out['profile']
+    assert [l['layer'] for l in p['layers']][:2] == ['crop1', 'conv1']
+    assert p['clock_ghz'] == 2.0 and p['peak_gflops_per_s'] > 0 and 0 < p['peak_share']
+    assert abs(sum(l['mflop_per_step'] for l in p['layers']) / 1e3 - p['gflop_per_step']) < 1e-9
     rc, out, err = _cli('bench', 'infer', '--model', 'cnn_lstm', '--rounds', '1', '--seconds',
                         '0.01', '--json')
     assert rc == 0, err
-    assert set(out) == {'latency_ms'} and out['latency_ms'] > 0
+    assert set(out) == {'latency_ms', 'threads', 'cpu', 'isa'} and out['latency_ms'] > 0
     rc, out, err = _cli('bench', 'train', '--model', 'cnn_lstm', '--shared-frames', '--batch',
                         '8', '--rounds', '1', '--seconds', '0.01', '--json')
     assert rc == 0, err
-    assert set(out) == {'samples_per_s'} and out['samples_per_s'] > 0
+    assert set(out) == {'samples_per_s', 'threads', 'cpu', 'isa'} and out['samples_per_s'] > 0
 
 
 def test_cli_bench_refuses_bad_arguments():

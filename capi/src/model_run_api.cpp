@@ -1,4 +1,5 @@
 // Predicting, training and evaluating on caller buffers.
+#include <cstring>
 #include <string>
 
 #include "capi/src/model_handle.hpp"
@@ -83,6 +84,45 @@ E2E_API e2e_status_t e2e_model_set_loss_weights(e2e_model_t* model, const float*
     e2e::nn::Model& m = model_of(model);
     require_arg(weights, "weights");
     m.set_loss_weights(weights, count);
+  });
+}
+
+E2E_API e2e_status_t e2e_model_set_profiling(e2e_model_t* model, int on) {
+  return api_call("e2e_model_set_profiling", [&] { model_of(model).set_profiling(on != 0); });
+}
+
+E2E_API e2e_status_t e2e_model_layer_profile(const e2e_model_t* model, e2e_layer_profile_t* out,
+                                             size_t cap, size_t elem_size, size_t* count) {
+  return api_call("e2e_model_layer_profile", [&] {
+    const e2e::nn::Model& m = model_of(model);
+    const auto& layers = m.layers();
+    if (count != nullptr) *count = layers.size();
+    if (out == nullptr) return;
+    if (elem_size > sizeof(e2e_layer_profile_t))
+      e2e::fail(e2e::ErrorCode::kAbiMismatch, "elem_size " + std::to_string(elem_size) +
+                                                  " is larger than this library's " +
+                                                  std::to_string(sizeof(e2e_layer_profile_t)));
+    if (elem_size < sizeof(uint32_t))
+      e2e::fail(e2e::ErrorCode::kInvalidArg,
+                "elem_size " + std::to_string(elem_size) + " cannot hold struct_size");
+    if (cap < layers.size())
+      e2e::fail(e2e::ErrorCode::kBufferTooSmall, "the profile has " +
+                                                     std::to_string(layers.size()) +
+                                                     " layers, out holds " + std::to_string(cap));
+    const auto& profile = m.layer_profile();
+    auto* bytes = reinterpret_cast<unsigned char*>(out);
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+      e2e_layer_profile_t e{};
+      e.struct_size = static_cast<uint32_t>(elem_size);
+      std::strncpy(e.name, layers[i]->name().c_str(), sizeof(e.name) - 1);
+      if (i < profile.size()) {
+        e.forward_s = profile[i].forward_s;
+        e.backward_s = profile[i].backward_s;
+        e.forward_flops = profile[i].forward_flops;
+        e.backward_flops = profile[i].backward_flops;
+      }
+      std::memcpy(bytes + i * elem_size, &e, elem_size);
+    }
   });
 }
 

@@ -152,6 +152,13 @@ class ModelInfo(C.Structure):
                 ('parameter_count', C.c_uint64), ('optimizer_steps', C.c_uint64)]
 
 
+class LayerProfile(C.Structure):
+    # typedef struct e2e_layer_profile {...} e2e_layer_profile_t;
+    _fields_ = [('struct_size', C.c_uint32), ('name', C.c_char * 32), ('forward_s', C.c_double),
+                ('backward_s', C.c_double), ('forward_flops', C.c_double),
+                ('backward_flops', C.c_double)]
+
+
 def _declare_model(lib):
     P, S, VP, F = C.POINTER, C.c_size_t, C.c_void_p, C.c_float
     U8, CS = C.POINTER(C.c_uint8), C.c_char_p
@@ -188,6 +195,10 @@ def _declare_model(lib):
     _fn(lib, 'e2e_model_evaluate_loss', c_status, VP, S, U8, S, P(F), S, P(F), S, P(F))
     # e2e_status_t e2e_model_set_loss_weights(e2e_model_t* model, const float* weights, size_t count);
     _fn(lib, 'e2e_model_set_loss_weights', c_status, VP, P(F), S)
+    # e2e_status_t e2e_model_set_profiling(e2e_model_t* model, int on);
+    _fn(lib, 'e2e_model_set_profiling', c_status, VP, C.c_int)
+    # e2e_status_t e2e_model_layer_profile(const e2e_model_t* model, e2e_layer_profile_t* out, size_t cap, size_t elem_size, size_t* count);
+    _fn(lib, 'e2e_model_layer_profile', c_status, VP, P(LayerProfile), S, S, P(S))
 
 
 # ---- world (e2e_world.h) ----

@@ -108,6 +108,24 @@ class Model(Handle):
         w = np.ascontiguousarray(weights, dtype=np.float32).ravel()
         check(self._lib.e2e_model_set_loss_weights(self, w.ctypes.data_as(_F32), w.size))
 
+    def set_profiling(self, on=True):
+        """Gather each layer's time and FLOPs in the passes that follow (on clears what was
+        gathered; off stops and keeps it); read them with layer_profile()."""
+        check(self._lib.e2e_model_set_profiling(self, 1 if on else 0))
+
+    def layer_profile(self):
+        """[{'name', 'forward_s', 'backward_s', 'forward_flops', 'backward_flops'}] per layer,
+        summed over the profiled passes (docs/NN.md)."""
+        count = C.c_size_t()
+        check(self._lib.e2e_model_layer_profile(self, None, 0, C.sizeof(_capi.LayerProfile),
+                                                C.byref(count)))
+        entries = (_capi.LayerProfile * count.value)()
+        check(self._lib.e2e_model_layer_profile(self, entries, count.value,
+                                                C.sizeof(_capi.LayerProfile), C.byref(count)))
+        return [{'name': e.name.decode(), 'forward_s': e.forward_s, 'backward_s': e.backward_s,
+                 'forward_flops': e.forward_flops, 'backward_flops': e.backward_flops}
+                for e in entries]
+
     # ---- batches ----
     def _images(self, images):
         a = np.asarray(images)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -252,6 +253,55 @@ TEST_F(ModelApi, BadCheckpointFilesSayWhatIsWrong) {
   EXPECT_EQ(e2e_model_load(path("m.e2e").c_str(), nullptr, &m), E2E_ERR_FORMAT);
   EXPECT_NE(last_error().find("corrupt"), std::string::npos) << last_error();
   EXPECT_EQ(m, nullptr);
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(ModelApi, LayerProfileWithSizeQueryAndOlderStructs) {
+  Batch b = make_batch(model_, 4);
+  float loss = 0;
+  size_t count = 0;
+  ASSERT_EQ(e2e_model_layer_profile(model_, nullptr, 0, sizeof(e2e_layer_profile_t), &count),
+            E2E_OK);
+  // crop (with the normalisation folded in), conv, flatten, concat, dense, dense
+  ASSERT_EQ(count, 6u);
+  ASSERT_EQ(e2e_model_set_profiling(model_, 1), E2E_OK);
+  ASSERT_EQ(
+      e2e_model_train_step(model_, b.samples, b.images.data(), b.images.size(), b.features.data(),
+                           b.features.size(), b.targets.data(), b.targets.size(), &loss),
+      E2E_OK);
+  std::vector<e2e_layer_profile_t> out(count);
+  EXPECT_EQ(
+      e2e_model_layer_profile(model_, out.data(), count - 1, sizeof(e2e_layer_profile_t), &count),
+      E2E_ERR_BUFFER_TOO_SMALL);
+  ASSERT_EQ(e2e_model_layer_profile(model_, out.data(), count, sizeof(e2e_layer_profile_t), &count),
+            E2E_OK)
+      << last_error();
+  EXPECT_STREQ(out[1].name, "conv1");
+  EXPECT_EQ(out[1].struct_size, sizeof(e2e_layer_profile_t));
+  EXPECT_DOUBLE_EQ(out[1].forward_flops, 2.0 * 4 * 28 * 4 * 27);
+  EXPECT_GT(out[1].forward_s, 0.0);
+  EXPECT_EQ(out[0].forward_flops, 0.0);  // a crop multiplies nothing
+
+  // A caller built when the struct ended after forward_s: entries at its stride, only its bytes.
+  const size_t old_size = offsetof(e2e_layer_profile_t, backward_s);
+  std::vector<unsigned char> old(old_size * count + 8, 0xAB);
+  ASSERT_EQ(e2e_model_layer_profile(model_, reinterpret_cast<e2e_layer_profile_t*>(old.data()),
+                                    count, old_size, &count),
+            E2E_OK);
+  e2e_layer_profile_t second{};
+  std::memcpy(&second, old.data() + 1 * old_size, old_size);
+  EXPECT_STREQ(second.name, "conv1");
+  EXPECT_EQ(second.struct_size, old_size);
+  for (size_t i = old_size * count; i < old.size(); ++i) EXPECT_EQ(old[i], 0xAB) << i;
+
+  EXPECT_EQ(
+      e2e_model_layer_profile(model_, out.data(), count, sizeof(e2e_layer_profile_t) + 8, &count),
+      E2E_ERR_ABI_MISMATCH);
+  EXPECT_EQ(e2e_model_layer_profile(model_, out.data(), count, 2, &count), E2E_ERR_INVALID_ARG);
+  EXPECT_EQ(e2e_model_set_profiling(nullptr, 1), E2E_ERR_INVALID_ARG);
 }
 
 }  // namespace

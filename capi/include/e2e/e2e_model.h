@@ -121,6 +121,28 @@ E2E_API e2e_status_t e2e_model_evaluate_loss(e2e_model_t* model, size_t samples,
 E2E_API e2e_status_t e2e_model_set_loss_weights(e2e_model_t* model, const float* weights,
                                                 size_t count);
 
+/* Per-layer profile of the passes that follow (docs/NN.md, `./e2e bench train --profile`): on
+ * non-zero clears it and starts gathering each layer's wall time and FLOPs in every predict,
+ * train and loss pass; 0 stops gathering and keeps what was gathered. */
+E2E_API e2e_status_t e2e_model_set_profiling(e2e_model_t* model, int on);
+
+typedef struct e2e_layer_profile {
+  uint32_t struct_size;
+  char name[32];         /* the layer's name ("conv1", "dense2", ...), cut to 31 bytes */
+  double forward_s;      /* wall time of its forward passes */
+  double backward_s;     /* and of its backward passes */
+  double forward_flops;  /* floating-point operations of its GEMMs (2 per multiply-add) */
+  double backward_flops; /* weight gradient, and input gradient where one is needed */
+} e2e_layer_profile_t;
+
+/* The profile, one entry per layer in order, summed over the profiled passes. Entries are
+ * elem_size bytes apart (sizeof(e2e_layer_profile_t) as the caller was built: an older, shorter
+ * struct gets only its own fields); each entry's struct_size is set to elem_size. *count (may be
+ * NULL) gets the number of layers. out NULL: only the count (a size query); cap below the count:
+ * E2E_ERR_BUFFER_TOO_SMALL and nothing written. */
+E2E_API e2e_status_t e2e_model_layer_profile(const e2e_model_t* model, e2e_layer_profile_t* out,
+                                             size_t cap, size_t elem_size, size_t* count);
+
 #ifdef __cplusplus
 }
 #endif

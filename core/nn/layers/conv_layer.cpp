@@ -34,6 +34,9 @@ class ConvLayer final : public RowLayer {
   }
 
   bool has_parameters() const override { return true; }
+  double multiply_adds(int rows) const override {
+    return static_cast<double>(rows) * g_.pixels() * g_.out_c * g_.patch();
+  }
 
   std::size_t scratch_floats(int, int threads) const override {
     return packed_floats() + static_cast<std::size_t>(threads) * per_thread_floats();

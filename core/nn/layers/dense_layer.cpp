@@ -30,6 +30,9 @@ class DenseLayer final : public Layer {
   }
 
   bool has_parameters() const override { return true; }
+  double multiply_adds(int rows) const override {
+    return static_cast<double>(rows) * g_.in * g_.out;
+  }
 
   std::size_t scratch_floats(int max_rows, int) const override {
     return packed_floats() + static_cast<std::size_t>(max_rows) * g_.out_stride();

@@ -49,6 +49,10 @@ class Layer {
   virtual bool has_parameters() const { return false; }
   virtual bool reads_bytes() const { return false; }
   virtual int output_rows(int rows) const { return rows; }
+  // Multiply-adds of the forward pass over `rows` input rows (its GEMMs; elementwise work is not
+  // counted). The backward pass does as many again for the weight gradient and, when the input's
+  // gradient is wanted, once more for it. Profiles turn this into FLOP/s.
+  virtual double multiply_adds(int /*rows*/) const { return 0; }
   // Scratch the layer needs for batches of up to max_rows input rows on `threads` threads; the
   // model hands it over (zeroed) with set_scratch() whenever it lays out its memory.
   virtual std::size_t scratch_floats(int /*max_rows*/, int /*threads*/) const { return 0; }

@@ -35,6 +35,10 @@ class LstmLayer final : public Layer {
 
   bool has_parameters() const override { return true; }
   int output_rows(int rows) const override { return rows / steps_; }
+  // Every step's input and recurrent products into the four gates.
+  double multiply_adds(int rows) const override {
+    return static_cast<double>(rows) * (in_dims().c + out_dims().c) * 4.0 * out_dims().c;
+  }
 
   std::size_t scratch_floats(int max_rows, int) const override {
     const LstmGeometry g = geometry(max_rows);

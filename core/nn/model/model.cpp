@@ -61,6 +61,7 @@ int Model::outputs() const {
 
 void Model::set_threads(int threads) {
   threads_ = resolve_threads(threads);
+  if (profiling_) chain_seconds_.assign(static_cast<std::size_t>(threads_) * layers_.size(), 0.0);
 }
 
 void Model::set_loss_weights(const float* weights, std::size_t count) {
@@ -222,19 +223,68 @@ void Model::forward(const BatchView& in, bool training) {
   run_forward(context(in, training));
 }
 
+void Model::set_profiling(bool on) {
+  if (on) {
+    profile_.assign(layers_.size(), LayerProfile{});
+    chain_seconds_.assign(static_cast<std::size_t>(threads_) * layers_.size(), 0.0);
+  }
+  profiling_ = on;
+}
+
+// Adds the threads' time in each layer of the chain [i, j) over the threads that ran, and clears
+// it for the next chain.
+void Model::add_chain_profile(std::size_t i, std::size_t j, bool backward) {
+  const int ran = std::max(1, std::min(threads_, layer_data_[i].rows));
+  for (std::size_t k = i; k < j; ++k) {
+    double sum = 0;
+    for (int t = 0; t < threads_; ++t) {
+      double& s = chain_seconds_[static_cast<std::size_t>(t) * layers_.size() + k];
+      sum += s;
+      s = 0;
+    }
+    (backward ? profile_[k].backward_s : profile_[k].forward_s) += sum / ran;
+  }
+}
+
+void Model::add_flops(std::size_t k, bool backward) {
+  const double flops = 2.0 * layers_[k]->multiply_adds(layer_data_[k].rows);
+  if (!backward)
+    profile_[k].forward_flops += flops;
+  else if (layers_[k]->has_parameters())
+    profile_[k].backward_flops += flops * (needs_input_grad_[k] ? 2 : 1);
+  else if (needs_input_grad_[k])
+    profile_[k].backward_flops += flops;
+}
+
 // The runs planned last, front to back.
 void Model::run_forward(const RunContext& ctx) {
+  const std::size_t n = layers_.size();
   for (const auto& [i, j] : runs_) {
+    const auto start = std::chrono::steady_clock::now();
     if (j == i + 1) {
       layers_[i]->forward(layer_data_[i], ctx);
+      if (profiling_) {
+        profile_[i].forward_s += seconds_since(start);
+        add_flops(i, false);
+      }
       continue;
     }
     for (std::size_t k = i; k < j; ++k) layers_[k]->row_layer()->begin_forward(ctx);
     parallel_ranges(threads_, layer_data_[i].rows, [&](int tid, int begin, int end) {
+      double* seconds =
+          profiling_ ? chain_seconds_.data() + static_cast<std::size_t>(tid) * n : nullptr;
       for (int r = begin; r < end; ++r)
-        for (std::size_t k = i; k < j; ++k)
+        for (std::size_t k = i; k < j; ++k) {
+          const auto t0 = profiling_ ? std::chrono::steady_clock::now()
+                                     : std::chrono::steady_clock::time_point{};
           layers_[k]->row_layer()->forward_rows(layer_data_[k], r, r + 1, tid, ctx);
+          if (profiling_) seconds[k] += seconds_since(t0);
+        }
     });
+    if (profiling_) {
+      add_chain_profile(i, j, false);
+      for (std::size_t k = i; k < j; ++k) add_flops(k, false);
+    }
   }
 }
 
@@ -248,22 +298,39 @@ void Model::backward(const BatchView& in) {
 }
 
 void Model::run_backward(const RunContext& ctx) {
+  const std::size_t n = layers_.size();
   for (auto run = runs_.rbegin(); run != runs_.rend(); ++run) {
     const auto [i, j] = *run;
+    const auto start = std::chrono::steady_clock::now();
     if (j == i + 1) {
       if (runs_backward(i)) layers_[i]->backward(layer_data_[i], ctx);
+      if (profiling_ && runs_backward(i)) {
+        profile_[i].backward_s += seconds_since(start);
+        add_flops(i, true);
+      }
       continue;
     }
     for (std::size_t k = i; k < j; ++k)
       if (runs_backward(k)) layers_[k]->row_layer()->begin_backward(ctx);
     parallel_ranges(threads_, layer_data_[i].rows, [&](int tid, int begin, int end) {
+      double* seconds =
+          profiling_ ? chain_seconds_.data() + static_cast<std::size_t>(tid) * n : nullptr;
       for (int r = begin; r < end; ++r)
         for (std::size_t k = j; k-- > i;)
-          if (runs_backward(k))
+          if (runs_backward(k)) {
+            const auto t0 = profiling_ ? std::chrono::steady_clock::now()
+                                       : std::chrono::steady_clock::time_point{};
             layers_[k]->row_layer()->backward_rows(layer_data_[k], r, r + 1, tid, ctx);
+            if (profiling_) seconds[k] += seconds_since(t0);
+          }
     });
     for (std::size_t k = i; k < j; ++k)
       if (runs_backward(k)) layers_[k]->row_layer()->end_backward(ctx);
+    if (profiling_) {
+      add_chain_profile(i, j, true);
+      for (std::size_t k = i; k < j; ++k)
+        if (runs_backward(k)) add_flops(k, true);
+    }
   }
 }
 

@@ -54,6 +54,14 @@ struct StepTimes {
   double forward_s = 0, backward_s = 0, optimizer_s = 0;
 };
 
+// One layer's share of the passes run while profiling (Model::set_profiling): wall time (in a
+// chain of row layers run image by image, the threads' time in this layer over the threads) and
+// floating-point operations of its GEMMs (2 per multiply-add, Layer::multiply_adds).
+struct LayerProfile {
+  double forward_s = 0, backward_s = 0;
+  double forward_flops = 0, backward_flops = 0;
+};
+
 class Model {
  public:
   // Builds the layers (Error(kFormat) naming the spec line if they do not fit together) and
@@ -113,6 +121,12 @@ class Model {
   const Adam& optimizer() const noexcept { return adam_; }
   double last_gradient_norm() const noexcept { return last_gradient_norm_; }
   const StepTimes& last_step_times() const noexcept { return step_times_; }
+  // Per-layer time and FLOPs of every pass from now on (on: clears what was gathered; off:
+  // stops, keeping it). Costs two clock reads per layer and image.
+  void set_profiling(bool on);
+  bool profiling() const noexcept { return profiling_; }
+  // One entry per layer (layers()), summed over the passes profiled.
+  const std::vector<LayerProfile>& layer_profile() const noexcept { return profile_; }
   // The predictions of the last predict/train_step/evaluate_loss: samples x outputs floats, valid
   // until the next call (a trainer reads per-output losses from them without a second pass).
   const float* last_outputs() const noexcept { return outputs_.empty() ? nullptr : output(); }
@@ -138,6 +152,8 @@ class Model {
   void forward_shared(const SharedBatchView& in, bool training);
   void backward_shared(const SharedBatchView& in);
   void run_backward(const RunContext& ctx);
+  void add_chain_profile(std::size_t i, std::size_t j, bool backward);
+  void add_flops(std::size_t k, bool backward);
   template <typename Forward, typename Backward>
   double timed_gradients(int samples, const float* targets, Forward&& forward_pass,
                          Backward&& backward_pass);
@@ -155,6 +171,9 @@ class Model {
   std::vector<float> loss_weights_;
   double last_gradient_norm_ = 0;
   StepTimes step_times_;
+  bool profiling_ = false;
+  std::vector<LayerProfile> profile_;
+  std::vector<double> chain_seconds_;  // profiling a chain: threads x layers seconds
 
   Arena arena_;
   int capacity_samples_ = 0;

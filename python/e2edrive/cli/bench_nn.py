@@ -30,6 +30,11 @@ def register(kinds):
                        help='minimum length of one timed round')
         q.add_argument('--vs-torch', action='store_true', help='measure PyTorch too')
         if kind == 'train':
+            q.add_argument('--profile', action='store_true',
+                           help='per-layer time and GFLOP/s of our engine, and the whole step '
+                                'against the fp32 peak (docs/BENCHMARKS.md)')
+            q.add_argument('--clock-ghz', type=float, default=0.0,
+                           help='core clock for the peak (0: /proc/cpuinfo, the nominal clock)')
             q.add_argument('--shared-frames', action='store_true',
                            help='cnn_lstm: batches as the trainer draws them with shared frames '
                                 '(runs of 8 windows one interval apart: 12 frames per run)')
@@ -98,6 +103,8 @@ def _torch_engines(args, images, features, targets, train):
 
 
 def _report(args, result, what):
+    from .. import cpu_name, nn_isa
+    result.update({'threads': args.threads, 'cpu': cpu_name(), 'isa': nn_isa()})
     print('bench %s: %s, batch %d, %d threads, best of %d rounds%s' %
           (args.bench_kind, args.model, args.batch, args.threads, args.rounds,
            ' (%s)' % SAMPLE_NOTE if args.model == 'cnn_lstm' else ''), file=sys.stderr)
@@ -105,7 +112,10 @@ def _report(args, result, what):
         print(json.dumps(result))
     else:
         for k, v in result.items():
-            print('%-20s %.3f%s' % (k, v, what.get(k, '')))
+            if isinstance(v, float):
+                print('%-20s %.3f%s' % (k, v, what.get(k, '')))
+            elif not isinstance(v, dict):
+                print('%-20s %s' % (k, v))
 
 
 def _shared_data(batch, run=8):
@@ -120,6 +130,66 @@ def _shared_data(batch, run=8):
     images = rng.randint(0, 256, (frames, 180, 300, 3)).astype(np.uint8)
     features = rng.uniform(0, 1, (frames, 7)).astype(np.float32)
     return images, features, np.array(frame_of, dtype=np.int32)
+
+
+# fp32 FLOPs per cycle and core of each kernel path: two FMA pipes of 8 (AVX2) or 16 (AVX-512)
+# lanes, 2 FLOPs each. The portable path is given AVX2's, as the compiler vectorises it for SSE.
+FLOPS_PER_CYCLE = {'avx512': 64, 'avx2': 32, 'portable': 32}
+
+
+def _clock_ghz():
+    """The nominal clock of this CPU as /proc/cpuinfo states it (boost clocks may be higher)."""
+    try:
+        with open('/proc/cpuinfo') as f:
+            for line in f:
+                if line.startswith('cpu MHz'):
+                    return float(line.split(':')[1]) / 1000.0
+    except (OSError, ValueError):
+        pass
+    return 0.0
+
+
+def _profile(m, step, steps_per_s, args):
+    """Per-layer time and GFLOP/s over a second of steps, and the step's share of the peak."""
+    from .. import nn_isa
+    m.set_profiling(True)
+    steps, start = 0, time.perf_counter()
+    while steps < 3 or time.perf_counter() - start < args.seconds:
+        step()
+        steps += 1
+    m.set_profiling(False)
+    layers = []
+    for e in m.layer_profile():
+        seconds = (e['forward_s'] + e['backward_s']) / steps
+        flops = (e['forward_flops'] + e['backward_flops']) / steps
+        if seconds <= 0 and flops <= 0:
+            continue
+        layers.append({'layer': e['name'], 'forward_ms': 1000 * e['forward_s'] / steps,
+                       'backward_ms': 1000 * e['backward_s'] / steps,
+                       'mflop_per_step': flops / 1e6,
+                       'gflops_per_s': flops / seconds / 1e9 if seconds > 0 else 0.0})
+    step_flops = sum(l['mflop_per_step'] for l in layers) * 1e6
+    ghz = args.clock_ghz or _clock_ghz()
+    isa = nn_isa()
+    peak = args.threads * ghz * FLOPS_PER_CYCLE.get(isa, 32)
+    achieved = step_flops * steps_per_s / 1e9
+    return {'layers': layers, 'gflop_per_step': step_flops / 1e9, 'gflops_per_s': achieved,
+            'clock_ghz': ghz, 'flops_per_cycle': FLOPS_PER_CYCLE.get(isa, 32),
+            'peak_gflops_per_s': peak, 'peak_share': achieved / peak if peak > 0 else 0.0,
+            'isa': isa}
+
+
+def _print_profile(p, threads):
+    print('%-10s %10s %11s %12s %8s' % ('layer', 'fwd ms', 'bwd ms', 'MFLOP/step', 'GFLOP/s'),
+          file=sys.stderr)
+    for l in p['layers']:
+        print('%-10s %10.2f %11.2f %12.1f %8.1f' % (l['layer'], l['forward_ms'], l['backward_ms'],
+                                                     l['mflop_per_step'], l['gflops_per_s']),
+              file=sys.stderr)
+    print('step: %.3f GFLOP, %.1f GFLOP/s = %.0f%% of the fp32 peak %.1f GFLOP/s (%d threads x '
+          '%.3f GHz x %d FLOP/cycle, %s path)' %
+          (p['gflop_per_step'], p['gflops_per_s'], 100 * p['peak_share'], p['peak_gflops_per_s'],
+           threads, p['clock_ghz'], p['flops_per_cycle'], p['isa']), file=sys.stderr)
 
 
 def run_train(args):
@@ -138,10 +208,14 @@ def run_train(args):
         if args.vs_torch:
             engines['torch'] = _torch_engines(args, images, features, targets, train=True)
         best = _measure(engines, args)
+        profile = _profile(m, engines['ours'], best['ours'], args) if args.profile else None
     result = {'samples_per_s': best['ours'] * args.batch}
     if args.vs_torch:
         result['torch_samples_per_s'] = best['torch'] * args.batch
         result['speedup'] = result['samples_per_s'] / result['torch_samples_per_s']
+    if profile is not None:
+        _print_profile(profile, args.threads)
+        result['profile'] = profile
     _report(args, result, {'samples_per_s': ' samples/s', 'torch_samples_per_s': ' samples/s'})
 
 
