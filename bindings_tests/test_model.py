@@ -1,5 +1,7 @@
 """e2edrive.Model over the real library: numpy in and out, errors, files, and weights that a
 PyTorch model of the same layers reproduces exactly."""
+import sys
+
 import numpy as np
 import pytest
 
@@ -246,10 +248,13 @@ def _cli(*args):
 
 def test_cli_bench_reports_the_contract_keys():
     rc, out, err = _cli('bench', 'train', '--model', 'cnn', '--batch', '2', '--rounds', '1',
-                        '--seconds', '0.01', '--vs-torch', '--json')
+                        '--seconds', '0.01', '--vs-torch', '--torch-peer', '/nonexistent/python',
+                        '--json')
     assert rc == 0, err
-    assert set(out) == {'samples_per_s', 'torch_samples_per_s', 'speedup', 'threads', 'cpu', 'isa'}
+    assert set(out) == {'samples_per_s', 'torch_samples_per_s', 'speedup', 'torch_version',
+                        'torch2_skipped', 'threads', 'cpu', 'isa'}
     assert out['samples_per_s'] > 0 and out['speedup'] > 0
+    assert 'install-torch-peer' in out['torch2_skipped'] and 'skipped' in err
     assert out['isa'] in ('avx512', 'avx2', 'portable')
     rc, out, err = _cli('bench', 'train', '--model', 'cnn', '--batch', '2', '--rounds', '1',
                         '--seconds', '0.01', '--profile', '--clock-ghz', '2.0', '--json')
@@ -266,6 +271,15 @@ def test_cli_bench_reports_the_contract_keys():
                         '8', '--rounds', '1', '--seconds', '0.01', '--json')
     assert rc == 0, err
     assert set(out) == {'samples_per_s', 'threads', 'cpu', 'isa'} and out['samples_per_s'] > 0
+
+
+def test_cli_bench_times_a_pytorch_peer_in_its_own_process():
+    # This Python's PyTorch as the peer: the protocol is the same for a PyTorch in a virtualenv.
+    rc, out, err = _cli('bench', 'infer', '--model', 'cnn', '--rounds', '2', '--seconds', '0.01',
+                        '--vs-torch', '--torch-peer', sys.executable, '--json')
+    assert rc == 0, err
+    assert out['torch2_latency_ms'] > 0 and out['speedup_torch2'] > 0
+    assert out['torch2_version'] == out['torch_version']
 
 
 def test_cli_bench_refuses_bad_arguments():

@@ -4,10 +4,14 @@ train: full training steps (forward, MSE, backward, Adam) on random batches;
        JSON {"samples_per_s"} (+ "torch_samples_per_s", "speedup" with --vs-torch).
 infer: predictions one batch at a time (batch 1: the driving loop's latency);
        JSON {"latency_ms"} (+ "torch_latency_ms", "speedup" with --vs-torch).
-With --vs-torch PyTorch (python3-torch) runs the same architecture, batch and thread count in
-the same process; rounds alternate between the two so both see the same machine load, and the
-best round of each is reported."""
+With --vs-torch PyTorch runs the same architecture, batch and thread count: this Python's own
+(Debian's python3-torch, in the same process) and, when a second PyTorch is installed in a
+virtualenv (scripts/install-torch-peer: a current 2.x from PyPI), that one in a process of its own
+(torch_bench_worker.py; skipped with a note when absent). Rounds alternate between the engines so
+that all see the same machine load, and the best round of each is reported."""
 import json
+import os
+import subprocess
 import sys
 import time
 
@@ -28,7 +32,13 @@ def register(kinds):
         q.add_argument('--rounds', type=int, default=5, help='timed rounds; the best counts (5)')
         q.add_argument('--seconds', type=float, default=1.5 if kind == 'train' else 0.5,
                        help='minimum length of one timed round')
-        q.add_argument('--vs-torch', action='store_true', help='measure PyTorch too')
+        q.add_argument('--vs-torch', action='store_true',
+                       help="measure PyTorch too: this Python's (Debian's python3-torch) and, "
+                            'where it is installed, a current one in a virtualenv '
+                            '(scripts/install-torch-peer)')
+        q.add_argument('--torch-peer', metavar='PYTHON', default=None,
+                       help='the Python of the second PyTorch peer (default $E2E_TORCH_PEER or '
+                            '.venv-torch2/bin/python in the repository)')
         if kind == 'train':
             q.add_argument('--profile', action='store_true',
                            help='per-layer time and GFLOP/s of our engine, and the whole step '
@@ -71,16 +81,76 @@ def _rate(fn, seconds):
             return calls / elapsed
 
 
-def _measure(engines, args):
-    """Best calls/s of each engine, rounds interleaved."""
+def _measure(engines, args, peers=None):
+    """Best calls/s of each engine (in this process) and peer (TorchPeer), rounds interleaved."""
     for fn in engines.values():  # warm-up: memory layout, caches, lazy initialisation
         for _ in range(3):
             fn()
-    best = {name: 0.0 for name in engines}
+    rounds = dict({name: (lambda s, fn=fn: _rate(fn, s)) for name, fn in engines.items()},
+                  **(peers or {}))
+    best = {name: 0.0 for name in rounds}
     for _ in range(args.rounds):
-        for name, fn in engines.items():
-            best[name] = max(best[name], _rate(fn, args.seconds))
+        for name, round_fn in rounds.items():
+            best[name] = max(best[name], round_fn(args.seconds))
     return best
+
+
+def _repo_root():
+    return os.path.normpath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
+
+
+def torch_peer_python(args):
+    """The second PyTorch's interpreter, or None when there is none."""
+    path = args.torch_peer or os.environ.get('E2E_TORCH_PEER') or os.path.join(
+        _repo_root(), '.venv-torch2', 'bin', 'python')
+    return path if os.path.isfile(path) and os.access(path, os.X_OK) else None
+
+
+class TorchPeer:
+    """A PyTorch in another interpreter (torch_bench_worker.py), timed round by round."""
+
+    def __init__(self, python, kind, args):
+        env = dict(os.environ, PYTHONPATH=os.path.join(_repo_root(), 'python'))
+        self.proc = subprocess.Popen(
+            [python, '-m', 'e2edrive.cli.torch_bench_worker', '--kind', kind, '--model',
+             args.model, '--batch', str(args.batch), '--threads', str(args.threads)],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+            env=env)
+        line = self.proc.stdout.readline().split()
+        if len(line) != 2 or line[0] != 'ready':
+            err = self.proc.stderr.read().strip().splitlines()
+            self.close()
+            raise RuntimeError(err[-1] if err else 'the peer ended without a word')
+        self.version = line[1]
+
+    def __call__(self, seconds):
+        self.proc.stdin.write('round %r\n' % seconds)
+        self.proc.stdin.flush()
+        return float(self.proc.stdout.readline())
+
+    def close(self):
+        if self.proc.stdin:
+            self.proc.stdin.close()
+        self.proc.wait(timeout=60)
+
+
+def _peers(args, kind):
+    """{'torch2': TorchPeer} when the second PyTorch is there, and what to report either way."""
+    if not args.vs_torch:
+        return {}, {}
+    python = torch_peer_python(args)
+    if python is None:
+        note = ('the second PyTorch peer was skipped: no %s (scripts/install-torch-peer '
+                'installs a current PyTorch there)' % (args.torch_peer or '.venv-torch2'))
+        print('bench %s: %s' % (kind, note), file=sys.stderr)
+        return {}, {'torch2_skipped': note}
+    try:
+        peer = TorchPeer(python, kind, args)
+    except (OSError, RuntimeError, ValueError) as e:
+        note = 'the second PyTorch peer (%s) did not start: %s' % (python, e)
+        print('bench %s: %s' % (kind, note), file=sys.stderr)
+        return {}, {'torch2_skipped': note}
+    return {'torch2': peer}, {'torch2_version': peer.version}
 
 
 def _torch_engines(args, images, features, targets, train):
@@ -207,16 +277,28 @@ def run_train(args):
             engines = {'ours': lambda: m.train_step(images, features, targets)}
         if args.vs_torch:
             engines['torch'] = _torch_engines(args, images, features, targets, train=True)
-        best = _measure(engines, args)
+        peers, peer_info = _peers(args, 'train')
+        try:
+            best = _measure(engines, args, peers)
+        finally:
+            for p in peers.values():
+                p.close()
         profile = _profile(m, engines['ours'], best['ours'], args) if args.profile else None
     result = {'samples_per_s': best['ours'] * args.batch}
     if args.vs_torch:
+        import torch
         result['torch_samples_per_s'] = best['torch'] * args.batch
         result['speedup'] = result['samples_per_s'] / result['torch_samples_per_s']
+        result['torch_version'] = torch.__version__
+        result.update(peer_info)
+        if 'torch2' in best:
+            result['torch2_samples_per_s'] = best['torch2'] * args.batch
+            result['speedup_torch2'] = result['samples_per_s'] / result['torch2_samples_per_s']
     if profile is not None:
         _print_profile(profile, args.threads)
         result['profile'] = profile
-    _report(args, result, {'samples_per_s': ' samples/s', 'torch_samples_per_s': ' samples/s'})
+    _report(args, result, {'samples_per_s': ' samples/s', 'torch_samples_per_s': ' samples/s',
+                           'torch2_samples_per_s': ' samples/s'})
 
 
 def run_infer(args):
@@ -227,9 +309,21 @@ def run_infer(args):
         engines = {'ours': lambda: m.predict(images, features)}
         if args.vs_torch:
             engines['torch'] = _torch_engines(args, images, features, None, train=False)
-        best = _measure(engines, args)
+        peers, peer_info = _peers(args, 'infer')
+        try:
+            best = _measure(engines, args, peers)
+        finally:
+            for p in peers.values():
+                p.close()
     result = {'latency_ms': 1000.0 / best['ours']}
     if args.vs_torch:
+        import torch
         result['torch_latency_ms'] = 1000.0 / best['torch']
         result['speedup'] = result['torch_latency_ms'] / result['latency_ms']
-    _report(args, result, {'latency_ms': ' ms', 'torch_latency_ms': ' ms'})
+        result['torch_version'] = torch.__version__
+        result.update(peer_info)
+        if 'torch2' in best:
+            result['torch2_latency_ms'] = 1000.0 / best['torch2']
+            result['speedup_torch2'] = result['torch2_latency_ms'] / result['latency_ms']
+    _report(args, result, {'latency_ms': ' ms', 'torch_latency_ms': ' ms',
+                           'torch2_latency_ms': ' ms'})
