@@ -37,3 +37,20 @@ def test_cli_version_json():
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert '"abi": 1' in r.stdout
+
+
+def test_openmp_threads_sleep_unless_the_user_says_otherwise():
+    # libgomp reads its waiting policy once, when the library is loaded: the package sets
+    # passive before that, and leaves a user's own setting alone.
+    code = ('import os, e2edrive; e2edrive.version(); from e2edrive import _lib; '
+            'print(os.environ.get("OMP_WAIT_POLICY"), _lib.openmp_policy_defaulted)')
+    env = {k: v for k, v in os.environ.items() if k not in ('OMP_WAIT_POLICY', 'GOMP_SPINCOUNT')}
+    r = subprocess.run([sys.executable, '-c', code], env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ['passive', 'True']
+    r = subprocess.run([sys.executable, '-c', code], env=dict(env, OMP_WAIT_POLICY='active'),
+                       capture_output=True, text=True)
+    assert r.stdout.split() == ['active', 'False']
+    r = subprocess.run([sys.executable, '-c', code], env=dict(env, GOMP_SPINCOUNT='1000'),
+                       capture_output=True, text=True)
+    assert r.stdout.split() == ['None', 'False']

@@ -50,3 +50,22 @@ def test_expert_steps_and_errors():
     v.close()
     with pytest.raises(ValueError, match='closed'):
         v.step_expert()
+
+
+def test_cli_bench_vecenv_beside_a_busy_process():
+    import json
+    import os
+    import subprocess
+    import sys
+    root = os.path.join(os.path.dirname(__file__), '..')
+    env = dict(os.environ, PYTHONPATH=os.path.join(root, 'python'))
+    r = subprocess.run([sys.executable, '-m', 'e2edrive', 'bench', 'vecenv', '--envs', '2',
+                        '--town', 'town2', '--vehicles', '2', '--seconds', '0.05', '--rounds', '1',
+                        '--load', '1', '--json'], env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert {'vecenv_steps_per_s', 'single_steps_per_s', 'speedup', 'envs', 'load'} <= set(out)
+    assert out['load'] == 1 and out['envs'] == 2 and out['vecenv_steps_per_s'] > 0
+    r = subprocess.run([sys.executable, '-m', 'e2edrive', 'bench', 'sim', '--load', '-1'],
+                       env=env, capture_output=True, text=True)
+    assert r.returncode == 2 and '--load' in r.stderr

@@ -7,6 +7,7 @@ ABI_VERSION = 1  # must equal E2E_ABI_VERSION in capi/include/e2e/e2e_base.h
 _here = os.path.dirname(os.path.abspath(__file__))
 _repo = os.path.normpath(os.path.join(_here, '..', '..'))
 _lib = None
+openmp_policy_defaulted = False  # OMP_WAIT_POLICY was set by _passive_openmp, not by the user
 
 
 def _candidates():
@@ -27,6 +28,20 @@ def _tune_llvmpipe():
     os.environ.setdefault('LP_NUM_THREADS', str(2 * (os.cpu_count() or 1)))
 
 
+def _passive_openmp():
+    """OpenMP's threads (libgomp) wait between parallel regions by spinning for about 300,000
+    rounds before they sleep. On a machine that is never idle a spinning thread burns the time
+    slice another thread of ours needs: with one core busy elsewhere, VecEnv(4) stepped 7x
+    slower spinning than sleeping (docs/BENCHMARKS.md, `./e2e bench vecenv --load 1`), while
+    our regions are long enough (a layer of a batch, a world step) that waking a sleeping
+    thread costs little. libgomp reads the policy once, when it is loaded, so it is set here,
+    before the library is; a user's OMP_WAIT_POLICY or GOMP_SPINCOUNT wins."""
+    global openmp_policy_defaulted
+    if 'GOMP_SPINCOUNT' not in os.environ and 'OMP_WAIT_POLICY' not in os.environ:
+        os.environ['OMP_WAIT_POLICY'] = 'passive'
+        openmp_policy_defaulted = True
+
+
 def load():
     """The loaded library (once per process). Raises OSError naming the paths it tried, or
     ImportError when the library's ABI version differs from this package's."""
@@ -34,6 +49,7 @@ def load():
     if _lib is not None:
         return _lib
     _tune_llvmpipe()
+    _passive_openmp()
     tried = []
     for path in _candidates():
         tried.append(path)

@@ -110,7 +110,10 @@ class TorchPeer:
     """A PyTorch in another interpreter (torch_bench_worker.py), timed round by round."""
 
     def __init__(self, python, kind, args):
+        from .. import _lib
         env = dict(os.environ, PYTHONPATH=os.path.join(_repo_root(), 'python'))
+        if _lib.openmp_policy_defaulted:  # the peer runs as its users run it
+            env.pop('OMP_WAIT_POLICY', None)
         self.proc = subprocess.Popen(
             [python, '-m', 'e2edrive.cli.torch_bench_worker', '--kind', kind, '--model',
              args.model, '--batch', str(args.batch), '--threads', str(args.threads)],
