@@ -1,17 +1,18 @@
-// e2e_world_step_many: n worlds stepped on native threads (OpenMP, its thread count from the call),
-// with optional auto-reset, writing observations, rewards, episode ends and camera frames into
-// caller arrays.
-#include <omp.h>
+// e2e_world_step_many: n worlds stepped on native threads (the library's work pool, its thread
+// count from the call), with optional auto-reset, writing observations, rewards, episode ends and
+// camera frames into caller arrays.
 
 #include <algorithm>
 #include <cstring>
 #include <mutex>
 #include <span>
 #include <string>
+#include <thread>
 
 #include "capi/src/api_guard.hpp"
 #include "capi/src/world_handle.hpp"
 #include "capi/src/world_observation.hpp"
+#include "core/base/work_pool.hpp"
 #include "core/map/seeded_random.hpp"
 #include "e2e/e2e.h"
 
@@ -134,10 +135,11 @@ E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_c
       fail(ErrorCode::kInvalidArg,
            "params.threads must be 0 (all cores) or positive, got " + std::to_string(p.threads));
     }
-    const int cores = p.threads == 0 ? omp_get_num_procs() : p.threads;
+    const int cores = p.threads == 0
+                          ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+                          : p.threads;
     const int threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(cores), n));
     FirstError error;
-    const auto count = static_cast<long long>(n);
     const auto guarded = [&error](size_t i, auto&& body) {
       try {
         body();
@@ -149,18 +151,12 @@ E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_c
         error.record(i, ErrorCode::kInternal, "internal error (unknown exception)");
       }
     };
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
-    for (long long k = 0; k < count; ++k) {
-      const auto i = static_cast<size_t>(k);
-      guarded(i, [&] { step_one(worlds[i], i, controls, p); });
-    }
-    if (p.images) {
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1)
-      for (long long k = 0; k < count; ++k) {
-        const auto i = static_cast<size_t>(k);
-        guarded(i, [&] { finish_one(worlds[i], i, p); });
-      }
-    }
+    // The library's own threads, which sleep between steps (core/base/work_pool.hpp).
+    e2e::WorkPool& pool = e2e::WorkPool::shared();
+    pool.run(threads, n,
+             [&](size_t i) { guarded(i, [&] { step_one(worlds[i], i, controls, p); }); });
+    if (p.images)
+      pool.run(threads, n, [&](size_t i) { guarded(i, [&] { finish_one(worlds[i], i, p); }); });
     error.rethrow();
   });
 }
