@@ -2,7 +2,30 @@
 
 #include <algorithm>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define E2E_SPIN_PAUSE() _mm_pause()
+#else
+#define E2E_SPIN_PAUSE() std::this_thread::yield()
+#endif
+
 namespace e2e {
+namespace {
+
+// Rounds of a pause instruction (tens of cycles each) a thread waits actively before it sleeps.
+constexpr int kSpinRounds = 2000;
+
+// Spins until ready() or kSpinRounds have passed; true if ready.
+template <typename Ready>
+bool spin_until(Ready&& ready) {
+  for (int i = 0; i < kSpinRounds; ++i) {
+    if (ready()) return true;
+    E2E_SPIN_PAUSE();
+  }
+  return ready();
+}
+
+}  // namespace
 
 WorkPool::~WorkPool() {
   {
@@ -55,6 +78,7 @@ void WorkPool::work(int index) {
   for (;;) {
     const std::function<void(std::size_t)>* body;
     std::size_t count;
+    spin_until([&] { return posted_.load(std::memory_order_acquire) != seen; });
     {
       std::unique_lock<std::mutex> lock(mutex_);
       start_.wait(lock, [&] { return stopping_ || (generation_ != seen && index < helpers_); });
@@ -66,7 +90,8 @@ void WorkPool::work(int index) {
     take_items(*body, count);
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (--busy_ == 0) done_.notify_one();
+      busy_spin_.store(--busy_, std::memory_order_release);
+      if (busy_ == 0) done_.notify_one();
     }
   }
 }
@@ -97,10 +122,13 @@ void WorkPool::run(int threads, std::size_t count, const std::function<void(std:
     busy_ = helpers;
     error_ = nullptr;
     ++generation_;
+    busy_spin_.store(helpers, std::memory_order_relaxed);
+    posted_.store(generation_, std::memory_order_release);
   }
   start_.notify_all();
   take_items(body, count);
   std::exception_ptr error;
+  spin_until([&] { return busy_spin_.load(std::memory_order_acquire) == 0; });
   {
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [&] { return busy_ == 0; });

@@ -4,8 +4,10 @@
 // OpenMP's threads spin between parallel regions before they sleep (libgomp: about 300,000
 // rounds, unless OMP_WAIT_POLICY says otherwise, which it reads once at load). Between two world
 // steps that spinning burns the time slice another thread needs whenever the machine is not
-// idle. A WorkPool's workers block on a condition variable the moment they run out of items, so
-// the library's own waiting policy holds whatever the process's environment says.
+// idle. A WorkPool's workers spin only briefly (kSpinRounds, some tens of microseconds: about
+// what a caller takes between two steps) and then block on a condition variable, so the
+// library's own waiting policy holds whatever the process's environment says.
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -55,6 +57,9 @@ class WorkPool {
   int helpers_ = 0;  // workers wanted for this call
   int busy_ = 0;     // workers still in this call
   std::exception_ptr error_;
+  // generation_ and busy_ as the spinning threads read them without the mutex.
+  std::atomic<std::uint64_t> posted_{0};
+  std::atomic<int> busy_spin_{0};
 };
 
 }  // namespace e2e
