@@ -24,6 +24,8 @@ def test_defaults_are_the_documented_ones():
     assert c.town == b'town1' and c.observations == 1000 and c.episode_frames == 400
     assert c.png_compression == 1 and c.jobs == 0 and c.noise_share == 0.2
     assert c.smooth_stops == 0
+    assert c.learner is None and c.expert_share == 0 and c.learner_sequence_interval == 3
+    assert c.learner_brake_threshold == 0.4
     p = _defaults(_capi.PrepareParams, 'e2e_prepare_default_params')
     # The paper's numbers in our steering units (CARLA's full lock is twice ours).
     assert p.side_steer_shift == 0.2 and p.small_steer == 0.1 and p.large_steer == 0.4
@@ -83,3 +85,22 @@ def test_stats_size_query_then_short_buffer(tmp_path):
     with pytest.raises(E2EError) as e:
         check(lib.e2e_dataset_open(set_dir.encode(), C.byref(p), C.byref(ds)))
     assert 'val split has no samples' in str(e.value)
+
+
+def test_a_learner_drives_and_the_expert_labels(tmp_path):
+    import json
+    from e2edrive import Model
+    from e2edrive.data import collect
+    learner = str(tmp_path / 'learner.e2e')
+    with Model('cnn', threads=1, seed=2) as m:
+        m.save(learner)
+    r = collect(str(tmp_path / 'rec'), town='town2', observations=10, episode_frames=10,
+                vehicles=(0,), weathers=('ClearNoon',), jobs=1, frame_stride=2, learner=learner,
+                expert_share=0.25)
+    assert r['observations'] == 10
+    meta = json.loads((tmp_path / 'rec' / 'ep00000' / 'meta.json').read_text())
+    assert 0.5 < meta['learner_share'] <= 1.0
+    with pytest.raises(E2EError, match='no_such.e2e'):
+        collect(str(tmp_path / 'rec2'), town='town2', observations=5, learner=str(tmp_path / 'no_such.e2e'))
+    r = cli('collect', '--out', str(tmp_path / 'rec3'), '--expert-share', '0.5')
+    assert r.returncode == 2 and '--learner' in r.stderr

@@ -59,6 +59,10 @@ e2e_collect_params_t default_collect_params() {
   p.png_compression = c.png_compression;
   p.shadow_map_size = c.shadow_map_size;
   p.smooth_stops = c.smooth_stops;
+  p.learner = nullptr;
+  p.expert_share = c.expert_share;
+  p.learner_sequence_interval = c.learner_sequence_interval;
+  p.learner_brake_threshold = c.learner_brake_threshold;
   return p;
 }
 
@@ -96,6 +100,10 @@ e2e::data::CampaignConfig campaign_config(const e2e_collect_params_t& p) {
   c.png_compression = p.png_compression;
   c.shadow_map_size = p.shadow_map_size;
   c.smooth_stops = p.smooth_stops != 0;
+  if (p.learner != nullptr) c.learner = p.learner;
+  c.expert_share = p.expert_share;
+  c.learner_sequence_interval = p.learner_sequence_interval;
+  c.learner_brake_threshold = p.learner_brake_threshold;
   c.software_version = kVersion;
   return c;
 }

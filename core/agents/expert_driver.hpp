@@ -24,6 +24,11 @@ class ExpertDriver {
   void reset(const world::World& world, std::uint64_t seed);
   // Computes, applies and steps; kBadState as World::step when the episode is over.
   ExpertStep step(world::World& world);
+  // The same command without stepping the world: the autopilot's label for the state the car is
+  // in, whoever drove it there, and what the expert would apply (label plus noise). Call it once
+  // per step (the autopilot and the noise keep state from step to step), then step the world with
+  // whichever command drives.
+  ExpertStep decide(const world::World& world);
 
   const Autopilot& autopilot() const { return autopilot_; }
 

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/agents/model_driver.hpp"
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
@@ -175,10 +176,27 @@ class RoundRunner {
   std::exception_ptr error_;
 };
 
+// A learner that cannot drive from the recorded centre camera is an error before any episode.
+void check_learner(const CampaignConfig& config) {
+  if (config.learner.empty()) return;
+  const agents::ModelDriver driver = agents::ModelDriver::from_checkpoint(config.learner);
+  for (const render::CameraSpec& c : render::paper_camera_rig()) {
+    if (c.name != "center") continue;
+    if (driver.frame_width() != c.width || driver.frame_height() != c.height ||
+        driver.frame_channels() != 3)
+      fail(ErrorCode::kInvalidArg,
+           "collect: learner " + config.learner + " takes " + std::to_string(driver.frame_width()) +
+               " x " + std::to_string(driver.frame_height()) + " x " +
+               std::to_string(driver.frame_channels()) + " images, the centre camera gives " +
+               std::to_string(c.width) + " x " + std::to_string(c.height) + " x 3");
+  }
+}
+
 }  // namespace
 
 CampaignResult run_campaign(const CampaignConfig& config, const ProgressFn& progress) {
   validate_campaign(config);
+  check_learner(config);
   const Clock::time_point start = Clock::now();
   CampaignResult result;
   result.removed_temporaries = prepare_folder(config);

@@ -5,8 +5,10 @@
 #include <cstdio>
 
 #include "core/base/error.hpp"
+#include "core/base/file_read.hpp"
 #include "core/data/json_text.hpp"
 #include "core/map/seeded_random.hpp"
+#include "core/nn/io/crc32.hpp"
 #include "core/world/weather.hpp"
 
 namespace e2e::data {
@@ -25,6 +27,10 @@ std::uint64_t episode_seed(std::uint64_t campaign_seed, int index) {
   map::SeededRandom r(campaign_seed ^
                       (0xD1B54A32D192ED03ull * static_cast<std::uint64_t>(index + 1)));
   return r.next();
+}
+
+std::uint32_t file_crc32(const std::string& path) {
+  return nn::crc32(read_file(path));
 }
 
 }  // namespace
@@ -49,6 +55,13 @@ void validate_campaign(const CampaignConfig& c) {
   require(c.jobs >= 0 && c.jobs <= 256, "collect: jobs must be 0..256");
   require(c.png_threads >= 0 && c.png_threads <= 256, "collect: png threads must be 0..256");
   require(c.png_compression >= 0 && c.png_compression <= 9, "collect: png compression is 0..9");
+  require(std::isfinite(c.expert_share) && c.expert_share >= 0 && c.expert_share <= 1,
+          "collect: expert share must be in 0..1");
+  require(c.learner_sequence_interval >= 1, "collect: learner sequence interval must be >= 1");
+  require(std::isfinite(c.learner_brake_threshold),
+          "collect: learner brake threshold is not finite");
+  if (c.learner.empty())
+    require(c.expert_share == 0, "collect: an expert share needs a learner (a checkpoint)");
 }
 
 double campaign_route_length_m(const CampaignConfig& c) {
@@ -102,6 +115,13 @@ std::string campaign_identity_json(const CampaignConfig& c) {
       .add("episode_frames", c.episode_frames)
       .add("route_length_m", campaign_route_length_m(c));
   if (c.smooth_stops) identity.add("smooth_stops", true);  // absent in campaigns made before
+  if (!c.learner.empty()) {
+    // The checkpoint's content, not its path, is what the episodes depend on.
+    identity.add("learner_crc32", static_cast<std::int64_t>(file_crc32(c.learner)))
+        .add("expert_share", c.expert_share)
+        .add("learner_sequence_interval", c.learner_sequence_interval)
+        .add("learner_brake_threshold", c.learner_brake_threshold);
+  }
   return identity.str() + "\n";
 }
 

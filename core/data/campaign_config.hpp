@@ -30,6 +30,15 @@ struct CampaignConfig {
   // The expert's smooth (IDM) stops of old instead of decisive ones (autopilot.hpp), for the
   // ablation of the models-that-drive issue.
   bool smooth_stops = false;
+  // DAgger (the expert corrects the learner): with a learner checkpoint, the trained model drives
+  // from the centre camera, and at each step the expert's command is applied instead with
+  // probability expert_share (the mixing share beta). Every recorded frame is labelled with the
+  // expert's clean command for the state the car is in, whoever drove it there. Empty: the expert
+  // drives alone.
+  std::string learner;
+  double expert_share = 0.0;
+  int learner_sequence_interval = 3;  // control steps between a sequence model's frames
+  double learner_brake_threshold = 0.4;
 };
 
 struct EpisodePlan {

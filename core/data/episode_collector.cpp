@@ -6,6 +6,7 @@
 
 #include "core/agents/expert_driver.hpp"
 #include "core/data/episode_recorder.hpp"
+#include "core/map/seeded_random.hpp"
 
 namespace e2e::data {
 namespace {
@@ -73,6 +74,20 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
   std::vector<std::span<std::uint8_t>> spans;
   for (auto& image : images_) spans.emplace_back(image);
   EpisodeRecorder recorder(config_.out, plan.name, renderer_->cameras(), writer_);
+  if (!config_.learner.empty() && !learner_) {
+    agents::ModelDriverOptions options;
+    options.sequence_interval = config_.learner_sequence_interval;
+    options.brake_threshold = config_.learner_brake_threshold;
+    learner_ = std::make_unique<agents::ModelDriver>(
+        agents::ModelDriver::from_checkpoint(config_.learner, options));
+  }
+  if (learner_) learner_->reset();
+  std::size_t centre = 0;
+  for (std::size_t c = 0; c < renderer_->cameras().size(); ++c)
+    if (renderer_->cameras()[c].name == "center") centre = c;
+  // Who drives each step under a learner: its own stream, so that the expert's noise and the
+  // world do not depend on it.
+  map::SeededRandom mix(plan.episode.seed ^ 0x646167676572ull);
 
   // Two frames are in flight: frame k is begun, the world computes step k while the rasteriser
   // draws, frame k + 1 is begun, and only then is frame k read back and handed to the recorder.
@@ -85,6 +100,7 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
   };
   bool recovering = plan.recovery;
   bool stopped = false;
+  std::int64_t learner_steps = 0;
   std::uint64_t step = 0;
   while (!world_.done() && recorder.frames() + (in_flight ? 1 : 0) < plan.frame_budget) {
     if (stop.load(std::memory_order_relaxed)) {
@@ -95,7 +111,23 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
     if (recovering && m.on_lane && std::abs(m.lane_offset_m) < kRecoveredOffsetM &&
         std::abs(m.heading_error_rad) < kRecoveredHeadingRad)
       recovering = false;
-    if (step % static_cast<std::uint64_t>(config_.frame_stride) == 0) {
+    const bool recorded = step % static_cast<std::uint64_t>(config_.frame_stride) == 0;
+    if (learner_) {
+      // The learner needs this step's frame before it acts: render it now.
+      world_.snapshot(snapshot_);
+      renderer_->begin_frame(snapshot_);
+      renderer_->finish_frame(spans);
+      agents::ExpertStep s = expert.decide(world_);
+      const world::VehicleControl learned = learner_->drive(spans[centre], m);
+      const bool expert_drives = mix.unit() < config_.expert_share;
+      world_.step(expert_drives ? s.applied : learned);
+      if (!expert_drives) ++learner_steps;
+      if (!expert_drives) s.noisy = false;  // the expert's noise was not applied
+      if (recorded) {
+        recorder.add_frame(log_row(m, world_, s, recovering), spans);
+        counter.fetch_add(1, std::memory_order_relaxed);
+      }
+    } else if (recorded) {
       world_.snapshot(snapshot_);
       renderer_->begin_frame(snapshot_);
       const agents::ExpertStep s = expert.step(world_);
@@ -123,6 +155,9 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
   meta.cameras = renderer_->cameras();
   meta.software_version = config_.software_version;
   meta.end = end_name(world_, recorder.frames() >= plan.frame_budget);
+  if (learner_)
+    meta.learner_share =
+        step > 0 ? static_cast<double>(learner_steps) / static_cast<double>(step) : 0.0;
   recorder.commit(meta);
   return {true, recorder.frames()};
 }

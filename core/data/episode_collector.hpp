@@ -3,11 +3,17 @@
 // its own EGL context, and the loop that drives the expert through a planned episode and records
 // every frame_stride-th step. The camera frame of a step is rendered while the world computes that
 // step, and PNG encoding runs on the shared writer's threads.
+//
+// With a learner (CampaignConfig::learner, DAgger) the model drives instead, from the centre
+// camera rendered at every step (it needs the frame before it acts, so frames are not overlapped
+// with the step then), and the expert's command replaces the model's with probability
+// expert_share; the expert labels every frame either way.
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "core/agents/model_driver.hpp"
 #include "core/data/campaign_config.hpp"
 #include "core/data/png_write_queue.hpp"
 #include "core/render/renderer.hpp"
@@ -35,6 +41,7 @@ class EpisodeCollector {
   const CampaignConfig& config_;
   PngWriteQueue& writer_;
   world::World world_;
+  std::unique_ptr<agents::ModelDriver> learner_;
   std::unique_ptr<render::Renderer> renderer_;
   world::WorldSnapshot snapshot_;
   std::vector<std::vector<std::uint8_t>> images_;

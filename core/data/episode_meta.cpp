@@ -26,23 +26,23 @@ std::string meta_json(const EpisodeMeta& m) {
                    .str();
   }
   cameras += "]";
-  return JsonObject()
-             .add("seed", m.seed)
-             .add("campaign_seed", m.campaign_seed)
-             .add("index", m.index)
-             .add("town", m.town)
-             .add("weather", m.weather)
-             .add("vehicles", m.vehicles)
-             .add("noise", m.noise)
-             .add("recovery", m.recovery)
-             .add("frame_stride", m.frame_stride)
-             .add("control_dt", m.control_dt)
-             .add_raw("cameras", cameras)
-             .add("software_version", m.software_version)
-             .add("frames", m.frames)
-             .add("end", m.end)
-             .str() +
-         "\n";
+  JsonObject o;
+  o.add("seed", m.seed)
+      .add("campaign_seed", m.campaign_seed)
+      .add("index", m.index)
+      .add("town", m.town)
+      .add("weather", m.weather)
+      .add("vehicles", m.vehicles)
+      .add("noise", m.noise)
+      .add("recovery", m.recovery)
+      .add("frame_stride", m.frame_stride)
+      .add("control_dt", m.control_dt)
+      .add_raw("cameras", cameras)
+      .add("software_version", m.software_version)
+      .add("frames", m.frames)
+      .add("end", m.end);
+  if (m.learner_share >= 0) o.add("learner_share", m.learner_share);
+  return o.str() + "\n";
 }
 
 EpisodeMeta read_meta(const std::string& path) {
@@ -69,6 +69,8 @@ EpisodeMeta read_meta(const std::string& path) {
   m.software_version = v.at("software_version", path).as_string(path + " software_version");
   m.frames = v.at("frames", path).as_int(path + " frames");
   m.end = v.at("end", path).as_string(path + " end");
+  if (v.has("learner_share"))
+    m.learner_share = v.at("learner_share", path).as_double(path + " learner_share");
   if (m.cameras.empty()) fail(ErrorCode::kFormat, path + ": no cameras");
   return m;
 }

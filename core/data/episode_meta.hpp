@@ -24,6 +24,9 @@ struct EpisodeMeta {
   std::string software_version;
   std::int64_t frames = 0;  // recorded
   std::string end;          // how the episode ended: "completed", "stuck", ..., "frame_budget"
+  // Collected with a learner driving (DAgger, CampaignConfig::learner): the share of its steps
+  // the learner's command drove; -1 (and absent from meta.json) when the expert drove alone.
+  double learner_share = -1;
 };
 
 std::string meta_json(const EpisodeMeta& meta);

@@ -441,7 +441,9 @@ class CollectParams(C.Structure):
                 ('route_length_m', C.c_double), ('out', C.c_char_p), ('jobs', C.c_int32),
                 ('png_threads', C.c_int32), ('png_compression', C.c_int32),
                 ('shadow_map_size', C.c_int32), ('progress', PROGRESS_FN),
-                ('progress_user', C.c_void_p), ('smooth_stops', C.c_int32)]
+                ('progress_user', C.c_void_p), ('smooth_stops', C.c_int32),
+                ('learner', C.c_char_p), ('expert_share', C.c_double),
+                ('learner_sequence_interval', C.c_int32), ('learner_brake_threshold', C.c_double)]
 
 
 class CollectResult(C.Structure):

@@ -76,10 +76,13 @@ def _json_out(fn, *args):
 def collect(out, town='town1', observations=1000, weathers=PAPER_WEATHERS, vehicles=(0, 20),
             noise=0.2, recovery=0.2, seed=0, jobs=0, frame_stride=1, episode_frames=400,
             route_length_m=0.0, png_threads=0, png_compression=1, shadow_map_size=-1,
-            smooth_stops=False, progress=None):
+            smooth_stops=False, learner=None, expert_share=0.0, learner_sequence_interval=3,
+            learner_brake_threshold=0.4, progress=None):
     """Records (or resumes) a campaign into `out`. Returns a dict with episodes, observations,
     recorded_episodes, recorded_observations, kept_episodes, removed_temporaries, elapsed_s,
-    obs_per_s. progress(done, total, message) is called from this thread about 4 times a second."""
+    obs_per_s. progress(done, total, message) is called from this thread about 4 times a second.
+    learner: a checkpoint that drives instead of the expert (DAgger), the expert's command taking
+    over with probability expert_share at each step; the expert labels every frame."""
     lib = load()
     p = _struct(_capi.CollectParams, 'e2e_collect_default_params')
     keep = [str(town).encode(), str(out).encode(), ','.join(weathers).encode(),
@@ -93,6 +96,12 @@ def collect(out, town='town1', observations=1000, weathers=PAPER_WEATHERS, vehic
     p.png_threads, p.png_compression = int(png_threads), int(png_compression)
     p.shadow_map_size = int(shadow_map_size)
     p.smooth_stops = int(bool(smooth_stops))
+    if learner is not None:
+        keep.append(str(learner).encode())
+        p.learner = keep[-1]
+    p.expert_share = float(expert_share)
+    p.learner_sequence_interval = int(learner_sequence_interval)
+    p.learner_brake_threshold = float(learner_brake_threshold)
     r = _capi.CollectResult()
     r.struct_size = C.sizeof(r)
     with _Cancellable(progress) as cancel:

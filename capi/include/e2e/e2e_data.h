@@ -34,6 +34,13 @@ typedef struct e2e_collect_params {
   void* progress_user;
   /* Appended in ABI 1.x (older callers' shorter structs get the defaults): */
   int32_t smooth_stops; /* default 0: the expert stops decisively (brake >= 0.6); 1: as before */
+  /* DAgger (docs/DATA.md): a trained model's checkpoint drives from the centre camera and the
+   * expert's command replaces its own with probability expert_share at each step; every frame is
+   * labelled with the expert's command. NULL or "" (default): the expert drives alone. */
+  const char* learner;
+  double expert_share;               /* 0..1; default 0 */
+  int32_t learner_sequence_interval; /* steps between a sequence model's frames; default 3 */
+  double learner_brake_threshold;    /* the learner brakes above this; default 0.4 */
 } e2e_collect_params_t;
 
 typedef struct e2e_collect_result {

@@ -40,6 +40,15 @@ def register(sub):
     p.add_argument('--smooth-stops', action='store_true',
                    help="the expert's smooth stops of old (brake below the driver's 0.4) instead "
                         'of decisive ones')
+    p.add_argument('--learner', metavar='RUN/best.e2e', default=None,
+                   help='DAgger: this trained model drives from the centre camera, the expert '
+                        'labels every frame (docs/DATA.md)')
+    p.add_argument('--expert-share', type=float, default=0.0, metavar='BETA',
+                   help="with --learner: probability that a step is driven by the expert's "
+                        'command instead of the model (default 0)')
+    p.add_argument('--learner-interval', type=int, default=3, metavar='K',
+                   help="with --learner: steps between a sequence model's frames (default 3; "
+                        "the training set's sequence interval times its frame stride)")
     p.add_argument('--out', required=True, metavar='DIR')
     p.add_argument('--json', action='store_true', help='print the result as JSON')
     p.set_defaults(func=run)
@@ -68,6 +77,12 @@ def _check(args):
         raise UsageError('--frame-stride and --episode-frames must be at least 1')
     if not 0 <= args.png_compression <= 9:
         raise UsageError('--png-compression must be 0..9, got %d' % args.png_compression)
+    if not 0.0 <= args.expert_share <= 1.0:
+        raise UsageError('--expert-share must be a share in 0..1, got %g' % args.expert_share)
+    if args.learner is None and args.expert_share != 0.0:
+        raise UsageError('--expert-share needs --learner')
+    if args.learner_interval < 1:
+        raise UsageError('--learner-interval must be at least 1, got %d' % args.learner_interval)
     weathers = [w.strip() for w in args.weathers.split(',')]
     if not all(weathers):
         raise UsageError('--weathers has an empty name: %r' % args.weathers)
@@ -117,7 +132,9 @@ def run(args):
                          frame_stride=args.frame_stride, episode_frames=args.episode_frames,
                          route_length_m=args.route_length,
                          png_compression=args.png_compression,
-                         smooth_stops=args.smooth_stops, progress=bar)
+                         smooth_stops=args.smooth_stops, learner=args.learner,
+                         expert_share=args.expert_share,
+                         learner_sequence_interval=args.learner_interval, progress=bar)
     finally:
         bar.finish()
     if args.json:
