@@ -140,7 +140,8 @@ void BatchReader::group_windows() {
     const bool last = k + 1 == keys.size() || keys[k + 1].episode != keys[k].episode ||
                       keys[k + 1].camera != keys[k].camera ||
                       keys[k + 1].augmented != keys[k].augmented ||
-                      keys[k + 1].residue != keys[k].residue;
+                      keys[k + 1].residue != keys[k].residue ||
+                      (options_.exact_augmentation && keys[k].augmented);
     if (last) group_ends_.push_back(k + 1);
   }
 }

@@ -49,6 +49,9 @@ struct BatchReaderOptions {
   bool skip_bad = false;       // leave items with a missing or undecodable image out (see above)
   bool shared_frames = false;  // see above
   int run_length = 8;          // windows per run with shared frames
+  // Shared frames: an augmented window shares its frames with no other, so every window keeps
+  // its own augmentation and a pass gives exactly the plain pass's inputs (validation).
+  bool exact_augmentation = false;
 };
 
 struct Batch {

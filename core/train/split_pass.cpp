@@ -29,6 +29,8 @@ OutputLosses evaluate_split(nn::Model& model, const std::shared_ptr<const data::
   ro.batch_size = options.batch_size;
   ro.shuffle = false;
   ro.threads = options.reader_threads;
+  ro.shared_frames = options.shared_frames && ro.sequences;
+  ro.exact_augmentation = true;
   check_model_fits(model, *set);
   data::BatchReader reader(set, ro);
   const std::int64_t total = pass_batches(reader.items(), options.batch_size, options.max_batches);
@@ -37,8 +39,12 @@ OutputLosses evaluate_split(nn::Model& model, const std::shared_ptr<const data::
   std::vector<float> features;
   for (std::int64_t b = 0; b < total; ++b) {
     reader.next(batch);
-    model.evaluate_loss(model_batch(batch, reader.steps(), features), batch.targets.data(),
-                        batch.targets.size());
+    if (batch.frames > 0)
+      model.evaluate_loss(model_shared_batch(batch, features), batch.targets.data(),
+                          batch.targets.size());
+    else
+      model.evaluate_loss(model_batch(batch, reader.steps(), features), batch.targets.data(),
+                          batch.targets.size());
     losses.add(model.last_outputs(), batch.targets.data(), batch.count);
     if (on_batch && !on_batch(b + 1, total)) fail(ErrorCode::kBadState, "cancelled");
   }

@@ -18,6 +18,9 @@ struct SplitPassOptions {
   int batch_size = 64;
   int reader_threads = 0;
   std::int64_t max_batches = 0;  // 0: the whole split
+  // A sequence model on shared frames (BatchReaderOptions::shared_frames with exact
+  // augmentation): the same loss as the plain pass, to rounding, with fewer frame passes.
+  bool shared_frames = false;
 };
 
 // Items of a split for `model` (samples or sequences).

@@ -314,6 +314,7 @@ OutputLosses Run::validate(int epoch) {
   vo.batch_size = c_.batch_size;
   vo.reader_threads = c_.reader_threads;
   vo.max_batches = c_.max_batches;
+  vo.shared_frames = c_.shared_frames;
   return evaluate_split(*model_, set_, vo, [&](std::int64_t done, std::int64_t batches) {
     batch_done("epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " validating " +
                std::to_string(done) + "/" + std::to_string(batches));

@@ -7,6 +7,7 @@
 #include "core/nn/io/checkpoint.hpp"
 #include "core/nn/model/model.hpp"
 #include "core/train/output_losses.hpp"
+#include "core/train/split_pass.hpp"
 #include "tests/train/train_fixture.hpp"
 
 namespace e2e::train {
@@ -101,6 +102,37 @@ TEST(TestLoss, CancelAndBadInput) {
   bad = o;
   bad.batch_size = 0;
   EXPECT_EQ(code_of(model, tiny_set(), bad), ErrorCode::kInvalidArg);
+}
+
+}  // namespace
+}  // namespace e2e::train
+
+namespace e2e::train {
+namespace {
+
+// Validation on shared frames: each frame through the convolutions once, augmented windows on
+// their own, so the pass sees exactly the plain pass's inputs.
+TEST(SplitPass, SharedFramesGiveThePlainPassLoss) {
+  nn::ModelOptions o;
+  o.threads = 2;
+  nn::Model m(nn::resolve_model_spec(testing::kSetLstm), o);
+  const std::shared_ptr<const data::TrainingSet> set = data::load_training_set(testing::tiny_set());
+  SplitPassOptions po;
+  po.batch_size = 8;
+  // The convolution's work (the model's profile) says how many frames each pass ran.
+  const auto conv_flops = [&] { return m.layer_profile()[1].forward_flops; };
+  m.set_profiling(true);
+  const OutputLosses plain = evaluate_split(m, set, po, {});
+  const double plain_flops = conv_flops();
+  m.set_profiling(true);
+  po.shared_frames = true;
+  const OutputLosses shared = evaluate_split(m, set, po, {});
+  EXPECT_LT(conv_flops(), 0.8 * plain_flops);
+  ASSERT_GT(plain.items(), 8);
+  EXPECT_EQ(shared.items(), plain.items());
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(shared.per_output()[k], plain.per_output()[k], 1e-5 * plain.per_output()[k] + 1e-9)
+        << k;
 }
 
 }  // namespace
