@@ -31,6 +31,7 @@ e2e_train_params_t default_train_params() {
   p.learning_rate = c.learning_rate;
   p.clip_norm = c.clip_norm;
   p.max_batches = c.max_batches;
+  p.shared_frames = c.shared_frames;
   return p;
 }
 

@@ -34,8 +34,11 @@ struct TrainConfig {
   // of the same name and shape (the CNN-LSTM's extractor from a trained CNN); "": none.
   std::string init_from;
   // CNN-LSTM training on runs of neighbouring windows, each distinct frame through the
-  // convolutional layers once (data/batch_reader.hpp); validation stays per window.
-  bool shared_frames = false;
+  // convolutional layers once (data/batch_reader.hpp), and validation on shared frames with
+  // every window's own augmentation (the plain pass's loss). The default: on a 10-episode subset
+  // of the medium set it reached a lower validation loss than plain sampling after 2 epochs
+  // (0.0419 against 0.0434) in a third of the time (docs/TRAIN.md). No effect on a CNN.
+  bool shared_frames = true;
 };
 
 struct TrainResult {

@@ -50,7 +50,10 @@ SCALES = {
 # Settings every scale shares (the paper's section 4, NOTES.md).
 COMMON = dict(weathers=list(PAPER_WEATHERS), noise=0.2, recovery=0.2, episode_frames=400,
               batch=32, learning_rate=1e-3, brake_threshold=0.4, sequence_interval=3,
-              frame_stride=1, lstm_init_from_cnn=False)
+              frame_stride=1, lstm_init_from_cnn=False,
+              # Every scale so far was trained on plain windows (and committed so): a resumed run
+              # must train as it began.
+              shared_frames=False)
 MODELS = ('cnn', 'cnn_lstm')
 AGENTS = ('autopilot',) + MODELS
 ROW_NAMES = {'autopilot': 'Autopilot (ours)', 'cnn': 'CNN (ours)', 'cnn_lstm': 'CNN-LSTM (ours)'}
@@ -85,11 +88,18 @@ def _identity(config):
     return {k: v for k, v in sorted(config.items())}
 
 
+# Settings added after runs were committed, with the value those runs had: a reproduce.json
+# without one of them means that value.
+_ADDED_SETTINGS = {'shared_frames': False}
+
+
 def _check_out(out, config):
     path = os.path.join(out, 'reproduce.json')
     if os.path.exists(path):
         with open(path) as f:
             old = json.load(f).get('config')
+        if isinstance(old, dict):
+            old = dict(_ADDED_SETTINGS, **old)
         if old != _identity(config):
             diff = sorted(k for k in set(old or {}) | set(config)
                           if (old or {}).get(k) != config.get(k))
@@ -178,7 +188,7 @@ class _Stages:
         return self._run('train %s (%d epochs)' % (model, epochs), train, init_from=init,
                          data=self.path('data', 'train_set'), model=model, out=run, epochs=epochs,
                          batch=c['batch'], seed=c['seed'], threads=self.threads,
-                         learning_rate=c['learning_rate'],
+                         learning_rate=c['learning_rate'], shared_frames=c['shared_frames'],
                          resume=os.path.exists(os.path.join(run, 'train.json')))
 
     def test_losses(self):

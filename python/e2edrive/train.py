@@ -98,7 +98,7 @@ def plot_history(run_dir, path=None):
 
 def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
           reader_threads=0, resume=False, patience=0, learning_rate=1e-3, clip_norm=0.0,
-          max_batches=0, init_from=None, shared_frames=False, progress=None, on_epoch=None):
+          max_batches=0, init_from=None, shared_frames=True, progress=None, on_epoch=None):
     """Trains `model` ('cnn', 'cnn_lstm' or a spec text) on the training set `data` into the run
     folder `out`. progress(done, total, message) after every batch (done/total in training and
     validation batches of the run) -> truthy cancels; on_epoch(epoch, epochs, summary) after each

@@ -45,8 +45,9 @@ typedef struct e2e_train_params {
   /* Appended in ABI 1.x (older callers' shorter structs get the default): */
   const char* init_from; /* NULL (default): none; a checkpoint whose convolutional layers a new
                             run starts from (the CNN-LSTM's extractor from a trained CNN) */
-  int32_t shared_frames; /* default 0; 1: a sequence model trains on runs of neighbouring
-                            windows, each distinct frame through the convolutions once */
+  int32_t shared_frames; /* default 1: a sequence model trains (and validates) on runs of
+                            neighbouring windows, each distinct frame through the convolutions
+                            once; 0: every window on its own (before ABI 1.x's default) */
 } e2e_train_params_t;
 
 typedef struct e2e_train_result {

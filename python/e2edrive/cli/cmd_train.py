@@ -7,6 +7,7 @@ the curves in RUN/loss.png. A CNN trains on the set's samples, a sequence model 
 sequences. Interrupted (Ctrl-C, a kill), it resumes with --resume after the last completed epoch
 and ends as an uninterrupted run would. Progress (rate, ETA) goes to stderr, a line per epoch to
 stdout; with --json stdout holds only the result."""
+import argparse
 import json
 import os
 import sys
@@ -44,9 +45,10 @@ def register(sub):
     p.add_argument('--init-from', metavar='RUN/best.e2e',
                    help="warm start: a new run's convolutional layers from this checkpoint's (the "
                         "CNN-LSTM's extractor from a trained CNN)")
-    p.add_argument('--shared-frames', action='store_true',
+    p.add_argument('--shared-frames', action=argparse.BooleanOptionalAction, default=True,
                    help='cnn_lstm: train on runs of neighbouring windows, each distinct frame '
-                        'through the convolutions once (about 3x fewer CNN passes)')
+                        'through the convolutions once (about 3x fewer CNN passes; the '
+                        'default); --no-shared-frames: every window on its own')
     p.add_argument('--json', action='store_true', help='print the result as JSON')
     p.set_defaults(func=run)
 
