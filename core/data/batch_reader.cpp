@@ -13,6 +13,7 @@
 #include "core/agents/model_inputs.hpp"
 #include "core/base/error.hpp"
 #include "core/data/augmentation.hpp"
+#include "core/data/pixel_cache.hpp"
 #include "core/data/recording_layout.hpp"
 #include "core/map/seeded_random.hpp"
 
@@ -36,6 +37,24 @@ std::string BatchReader::read_step(const EpisodeRecord& ep, const LogRow& row, i
                               set_->red_light_horizon_m),
       measurements);
   hlc = row.hlc;
+  if (options_.pixel_cache) {
+    const auto episode = static_cast<int>(&ep - set_->episodes.data());
+    const auto at = static_cast<std::size_t>(&row - ep.rows.data());
+    if (const std::uint8_t* p = options_.pixel_cache->frame(episode, camera, at)) {
+      // As after a decode: the stored BGR bytes, augmented (on a copy) and converted.
+      cv::Mat cached(set_->height, set_->width, CV_8UC3, const_cast<std::uint8_t*>(p));
+      cv::Mat out(set_->height, set_->width, CV_8UC3, rgb);
+      const Augmentation kind = augmentation_from_id(augment);
+      if (kind == Augmentation::kNone) {
+        cv::cvtColor(cached, out, cv::COLOR_BGR2RGB);
+      } else {
+        cv::Mat bgr = cached.clone();
+        apply_augmentation(bgr, kind, augment_seed);
+        cv::cvtColor(bgr, out, cv::COLOR_BGR2RGB);
+      }
+      return {};
+    }
+  }
   const std::string path =
       ep.dir + "/" + image_file(row.frame, ep.meta.cameras[static_cast<std::size_t>(camera)].name);
   try {

@@ -35,6 +35,8 @@
 
 namespace e2e::data {
 
+class PixelCache;
+
 inline constexpr int kMeasurementsPerStep = agents::kModelMeasurements;
 inline constexpr int kTargets = 3;
 
@@ -52,6 +54,9 @@ struct BatchReaderOptions {
   // Shared frames: an augmented window shares its frames with no other, so every window keeps
   // its own augmentation and a pass gives exactly the plain pass's inputs (validation).
   bool exact_augmentation = false;
+  // The set's decoded images (pixel_cache.hpp): frames it holds are copied from it instead of
+  // decoded; the batches are the same bytes either way.
+  std::shared_ptr<const PixelCache> pixel_cache;
 };
 
 struct Batch {

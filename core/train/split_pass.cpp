@@ -31,6 +31,7 @@ OutputLosses evaluate_split(nn::Model& model, const std::shared_ptr<const data::
   ro.threads = options.reader_threads;
   ro.shared_frames = options.shared_frames && ro.sequences;
   ro.exact_augmentation = true;
+  ro.pixel_cache = options.pixel_cache;
   check_model_fits(model, *set);
   data::BatchReader reader(set, ro);
   const std::int64_t total = pass_batches(reader.items(), options.batch_size, options.max_batches);

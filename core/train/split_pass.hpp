@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "core/data/pixel_cache.hpp"
 #include "core/data/training_set.hpp"
 #include "core/nn/model/model.hpp"
 #include "core/train/output_losses.hpp"
@@ -21,6 +22,7 @@ struct SplitPassOptions {
   // A sequence model on shared frames (BatchReaderOptions::shared_frames with exact
   // augmentation): the same loss as the plain pass, to rounding, with fewer frame passes.
   bool shared_frames = false;
+  std::shared_ptr<const data::PixelCache> pixel_cache;  // the set's decoded images, if any
 };
 
 // Items of a split for `model` (samples or sequences).

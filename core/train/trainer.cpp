@@ -10,6 +10,7 @@
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
 #include "core/data/batch_reader.hpp"
+#include "core/data/pixel_cache.hpp"
 #include "core/data/training_index.hpp"
 #include "core/data/training_set.hpp"
 #include "core/nn/io/checkpoint.hpp"
@@ -148,6 +149,7 @@ class Run {
   RunLayout layout_;
   Clock::time_point start_;
   std::shared_ptr<const data::TrainingSet> set_;
+  std::shared_ptr<const data::PixelCache> pixels_;
   std::unique_ptr<nn::Model> model_;
   RunState state_;
   std::vector<EpochRow> history_;
@@ -179,6 +181,13 @@ void Run::report(const std::string& stage, std::uint64_t done, std::uint64_t tot
 void Run::open_or_resume() {
   nn::ModelSpec spec = nn::resolve_model_spec(c_.model);
   set_ = data::load_training_set(c_.set_dir);
+  if (c_.pixel_cache) {
+    pixels_ = data::PixelCache::open(*set_);
+    if (!pixels_) {
+      data::PixelCache::build(*set_, c_.reader_threads, progress_);
+      pixels_ = data::PixelCache::open(*set_);
+    }
+  }
   // The model learns the red-light input as the set defines it; its spec carries the horizon to
   // the checkpoint, so that the model driver gives the same input.
   if (spec.red_light_horizon_m > 0 && spec.red_light_horizon_m != set_->red_light_horizon_m)
@@ -271,6 +280,7 @@ void Run::train_epoch(int epoch, OutputLosses& losses) {
   ro.seed = nn::hash_pair(c_.seed, static_cast<std::uint64_t>(epoch));
   ro.threads = c_.reader_threads;
   ro.shared_frames = c_.shared_frames && ro.sequences;
+  ro.pixel_cache = pixels_;
   data::BatchReader reader(set_, ro);
   data::Batch batch;
   std::vector<float> features;
@@ -315,6 +325,7 @@ OutputLosses Run::validate(int epoch) {
   vo.reader_threads = c_.reader_threads;
   vo.max_batches = c_.max_batches;
   vo.shared_frames = c_.shared_frames;
+  vo.pixel_cache = pixels_;
   return evaluate_split(*model_, set_, vo, [&](std::int64_t done, std::int64_t batches) {
     batch_done("epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " validating " +
                std::to_string(done) + "/" + std::to_string(batches));

@@ -39,6 +39,10 @@ struct TrainConfig {
   // of the medium set it reached a lower validation loss than plain sampling after 2 epochs
   // (0.0419 against 0.0434) in a third of the time (docs/TRAIN.md). No effect on a CNN.
   bool shared_frames = true;
+  // Decode the set's images once into SET/pixels.cache (data/pixel_cache.hpp) and read them from
+  // there in every epoch: the same batches, less work for the cores the model shares. Not part
+  // of the run's identity (it changes no result).
+  bool pixel_cache = false;
 };
 
 struct TrainResult {

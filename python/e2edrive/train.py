@@ -98,7 +98,7 @@ def plot_history(run_dir, path=None):
 
 def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
           reader_threads=0, resume=False, patience=0, learning_rate=1e-3, clip_norm=0.0,
-          max_batches=0, init_from=None, shared_frames=True, progress=None, on_epoch=None):
+          max_batches=0, init_from=None, shared_frames=True, pixel_cache=False, progress=None, on_epoch=None):
     """Trains `model` ('cnn', 'cnn_lstm' or a spec text) on the training set `data` into the run
     folder `out`. progress(done, total, message) after every batch (done/total in training and
     validation batches of the run) -> truthy cancels; on_epoch(epoch, epochs, summary) after each
@@ -117,6 +117,7 @@ def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
     p.learning_rate, p.clip_norm = float(learning_rate), float(clip_norm)
     p.max_batches = int(max_batches)
     p.shared_frames = int(bool(shared_frames))
+    p.pixel_cache = int(bool(pixel_cache))
     if init_from is not None:
         keep.append(os.fspath(init_from).encode())
         p.init_from = keep[-1]

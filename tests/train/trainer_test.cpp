@@ -313,6 +313,22 @@ TEST(Trainer, SharedFramesTrainTheSequenceModel) {
   EXPECT_THROW(train_model(plain), Error);
 }
 
+TEST(Trainer, ThePixelCacheTrainsTheSameWeights) {
+  for (const std::string& spec : {kSetCnn, kSetLstm}) {
+    const std::string plain = fresh_dir("plain"), cached = fresh_dir("cached");
+    TrainConfig a = tiny_config(plain, spec);
+    a.epochs = 2;
+    TrainConfig b = a;
+    b.out_dir = cached;
+    b.pixel_cache = true;
+    train_model(a);
+    train_model(b);
+    EXPECT_TRUE(std::filesystem::exists(a.set_dir + "/pixels.cache"));
+    EXPECT_TRUE(bytes_of(plain + "/best.e2e") == bytes_of(cached + "/best.e2e")) << spec;
+    EXPECT_EQ(history_without_seconds(plain), history_without_seconds(cached));
+  }
+}
+
 TEST(Trainer, EarlyStoppingStopsAfterPatienceEpochsWithoutImprovement) {
   const std::string run = fresh_dir("run");
   TrainConfig c = tiny_config(run);

@@ -48,6 +48,8 @@ typedef struct e2e_train_params {
   int32_t shared_frames; /* default 1: a sequence model trains (and validates) on runs of
                             neighbouring windows, each distinct frame through the convolutions
                             once; 0: every window on its own (before ABI 1.x's default) */
+  int32_t pixel_cache;   /* default 0; 1: decode the set's images once into SET/pixels.cache and
+                            read them from there (the same batches; docs/TRAIN.md) */
 } e2e_train_params_t;
 
 typedef struct e2e_train_result {

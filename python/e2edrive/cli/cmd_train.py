@@ -49,6 +49,9 @@ def register(sub):
                    help='cnn_lstm: train on runs of neighbouring windows, each distinct frame '
                         'through the convolutions once (about 3x fewer CNN passes; the '
                         'default); --no-shared-frames: every window on its own')
+    p.add_argument('--pixel-cache', action='store_true',
+                   help="decode the set's images once into SET/pixels.cache (about 160 KB per "
+                        'frame on disk) and read them from there in every epoch')
     p.add_argument('--json', action='store_true', help='print the result as JSON')
     p.set_defaults(func=run)
 
@@ -99,7 +102,8 @@ def run(args):
                        seed=args.seed, threads=args.threads, reader_threads=args.reader_threads,
                        resume=args.resume, patience=args.patience, learning_rate=args.lr,
                        clip_norm=args.clip_norm, max_batches=args.max_batches,
-                       init_from=args.init_from, shared_frames=args.shared_frames, progress=bar,
+                       init_from=args.init_from, shared_frames=args.shared_frames,
+                       pixel_cache=args.pixel_cache, progress=bar,
                        on_epoch=on_epoch)
     finally:
         bar.finish()
