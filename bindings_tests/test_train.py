@@ -112,10 +112,16 @@ def test_bench_epoch_reports_an_epoch_and_its_parts(tiny):
     out = json.loads(r.stdout)
     assert set(out) == {'epoch_s', 'data_s', 'forward_s', 'backward_s', 'optimizer_s',
                         'validation_s', 'train_items', 'val_items', 'items_per_s', 'model',
-                        'shared_frames', 'threads', 'cpu', 'isa'}
+                        'shared_frames', 'pixel_cache', 'threads', 'cpu', 'isa'}
     assert out['epoch_s'] > 0 and out['forward_s'] > 0 and out['backward_s'] > 0
     assert out['forward_s'] + out['backward_s'] + out['validation_s'] <= out['epoch_s'] * 1.01
     assert out['isa'] in ('avx512', 'avx2', 'portable') and out['cpu']
+    assert out['pixel_cache'] is False
+    r = cli('bench', 'epoch', '--data', tiny['set'], '--model', 'cnn', '--max-batches', '2',
+            '--threads', '2', '--pixel-cache', '--json')
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)['pixel_cache'] is True
+    assert os.path.isfile(os.path.join(tiny['set'], 'pixels.cache'))
     r = cli('bench', 'epoch', '--data', str(tiny['root'] / 'nothing'), '--json')
     assert r.returncode == 2 and 'set.json' in r.stderr
 
