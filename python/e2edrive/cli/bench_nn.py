@@ -61,7 +61,8 @@ def _check(args):
         raise UsageError('--rounds must be at least 1 and --seconds positive')
 
 
-def _data(model, batch):
+def random_batch(model, batch):
+    """The benchmark's batch: random images, features and targets of the paper's sizes, seed 0."""
     rng = np.random.RandomState(0)
     steps = (5,) if model == 'cnn_lstm' else ()
     images = rng.randint(0, 256, (batch,) + steps + (180, 300, 3)).astype(np.uint8)
@@ -70,7 +71,7 @@ def _data(model, batch):
     return images, features, targets
 
 
-def _rate(fn, seconds):
+def rate(fn, seconds):
     """Calls per second of fn over one round of at least `seconds`."""
     calls, start = 0, time.perf_counter()
     while True:
@@ -86,13 +87,23 @@ def _measure(engines, args, peers=None):
     for fn in engines.values():  # warm-up: memory layout, caches, lazy initialisation
         for _ in range(3):
             fn()
-    rounds = dict({name: (lambda s, fn=fn: _rate(fn, s)) for name, fn in engines.items()},
+    rounds = dict({name: (lambda s, fn=fn: rate(fn, s)) for name, fn in engines.items()},
                   **(peers or {}))
     best = {name: 0.0 for name in rounds}
     for _ in range(args.rounds):
         for name, round_fn in rounds.items():
             best[name] = max(best[name], round_fn(args.seconds))
     return best
+
+
+def _measure_with_peers(engines, args, kind):
+    """_measure over our engines and, with --vs-torch, the second PyTorch when it is there."""
+    peers, peer_info = _peers(args, kind)
+    try:
+        return _measure(engines, args, peers), peer_info
+    finally:
+        for p in peers.values():
+            p.close()
 
 
 def _repo_root():
@@ -270,7 +281,7 @@ def run_train(args):
     from ..model import Model
     if getattr(args, 'shared_frames', False) and args.model != 'cnn_lstm':
         raise UsageError('--shared-frames is for --model cnn_lstm')
-    images, features, targets = _data(args.model, args.batch)
+    images, features, targets = random_batch(args.model, args.batch)
     with Model(args.model, threads=args.threads) as m:
         if getattr(args, 'shared_frames', False):
             frames, frame_features, frame_of = _shared_data(args.batch)
@@ -280,12 +291,7 @@ def run_train(args):
             engines = {'ours': lambda: m.train_step(images, features, targets)}
         if args.vs_torch:
             engines['torch'] = _torch_engines(args, images, features, targets, train=True)
-        peers, peer_info = _peers(args, 'train')
-        try:
-            best = _measure(engines, args, peers)
-        finally:
-            for p in peers.values():
-                p.close()
+        best, peer_info = _measure_with_peers(engines, args, 'train')
         profile = _profile(m, engines['ours'], best['ours'], args) if args.profile else None
     result = {'samples_per_s': best['ours'] * args.batch}
     if args.vs_torch:
@@ -307,17 +313,12 @@ def run_train(args):
 def run_infer(args):
     _check(args)
     from ..model import Model
-    images, features, _ = _data(args.model, args.batch)
+    images, features, _ = random_batch(args.model, args.batch)
     with Model(args.model, threads=args.threads) as m:
         engines = {'ours': lambda: m.predict(images, features)}
         if args.vs_torch:
             engines['torch'] = _torch_engines(args, images, features, None, train=False)
-        peers, peer_info = _peers(args, 'infer')
-        try:
-            best = _measure(engines, args, peers)
-        finally:
-            for p in peers.values():
-                p.close()
+        best, peer_info = _measure_with_peers(engines, args, 'infer')
     result = {'latency_ms': 1000.0 / best['ours']}
     if args.vs_torch:
         import torch

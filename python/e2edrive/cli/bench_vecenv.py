@@ -4,10 +4,10 @@ one Env on the same settings, both driven by the expert, no cameras, measured in
 rounds alternating: JSON {"vecenv_steps_per_s", "single_steps_per_s", "speedup", ...}. An
 env-step is one world advancing one control step; VecEnv's auto-resets count as steps."""
 import json
-import time
 
 from ..env import Env
 from ..vec_env import VecEnv
+from .bench_nn import rate
 from .usage import UsageError
 
 
@@ -23,17 +23,6 @@ def register(bench_sub):
     p.add_argument('--seed', type=int, default=0)
     p.add_argument('--json', action='store_true', help='print JSON')
     p.set_defaults(func=run)
-
-
-def _round(step, per_call, seconds):
-    """Env-steps per second over one round of at least `seconds`."""
-    calls, start = 0, time.perf_counter()
-    while True:
-        step()
-        calls += 1
-        elapsed = time.perf_counter() - start
-        if elapsed >= seconds:
-            return calls * per_call / elapsed
 
 
 def measure(envs, town, vehicles, threads=0, seconds=2.0, rounds=3, seed=0):
@@ -52,8 +41,8 @@ def measure(envs, town, vehicles, threads=0, seconds=2.0, rounds=3, seed=0):
                 env.reset()
         best = {'vecenv': 0.0, 'single': 0.0}
         for _ in range(rounds):
-            best['vecenv'] = max(best['vecenv'], _round(venv.step_expert, envs, seconds))
-            best['single'] = max(best['single'], _round(single, 1, seconds))
+            best['vecenv'] = max(best['vecenv'], envs * rate(venv.step_expert, seconds))
+            best['single'] = max(best['single'], rate(single, seconds))
     return {'vecenv_steps_per_s': best['vecenv'], 'single_steps_per_s': best['single'],
             'speedup': best['vecenv'] / best['single'], 'envs': envs, 'town': town,
             'vehicles': vehicles, 'threads': threads}

@@ -9,25 +9,15 @@ every line `round <seconds>` on stdin with the calls per second of one timed rou
 that long, and ends at end of input. The batch is the benchmark's own (same shapes, same seed)."""
 import argparse
 import sys
-import time
-
-
-def _batch(model, batch, seed=0):
-    import numpy as np
-    rng = np.random.RandomState(seed)
-    steps = (5,) if model == 'cnn_lstm' else ()
-    images = rng.randint(0, 256, (batch,) + steps + (180, 300, 3)).astype(np.uint8)
-    features = rng.uniform(0, 1, (batch,) + steps + (7,)).astype(np.float32)
-    targets = rng.uniform(-1, 1, (batch, 3)).astype(np.float32)
-    return images, features, targets
 
 
 def engine(kind, model_name, batch, threads):
     """A call of one training step (kind 'train') or one prediction ('infer') on the batch."""
     import torch
     from . import torch_bench_models as tm
+    from .bench_nn import random_batch
     model, optimiser = tm.build(model_name, threads)
-    images, features, targets = (torch.from_numpy(a) for a in _batch(model_name, batch))
+    images, features, targets = (torch.from_numpy(a) for a in random_batch(model_name, batch))
     if kind == 'train':
         return lambda: tm.train_step(model, optimiser, images, features, targets)
     model.eval()
@@ -38,17 +28,6 @@ def engine(kind, model_name, batch, threads):
     return infer
 
 
-def rate(fn, seconds):
-    """Calls per second of fn over one round of at least `seconds`."""
-    calls, start = 0, time.perf_counter()
-    while True:
-        fn()
-        calls += 1
-        elapsed = time.perf_counter() - start
-        if elapsed >= seconds:
-            return calls / elapsed
-
-
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument('--kind', choices=('train', 'infer'), required=True)
@@ -57,6 +36,7 @@ def main(argv=None):
     p.add_argument('--threads', type=int, required=True)
     args = p.parse_args(argv)
     import torch
+    from .bench_nn import rate
     fn = engine(args.kind, args.model, args.batch, args.threads)
     for _ in range(3):  # warm-up: memory layout, caches, lazy initialisation
         fn()
