@@ -167,23 +167,14 @@ def _peers(args, kind):
     return {'torch2': peer}, {'torch2_version': peer.version}
 
 
-def _torch_engines(args, images, features, targets, train):
+def _torch_engine(args, kind):
+    """This Python's PyTorch on the same model, batch and threads (torch_bench_worker.engine)."""
     try:
-        from . import torch_bench_models as tm
+        import torch  # noqa: F401
     except ImportError as e:
         raise UsageError('--vs-torch needs PyTorch (Debian: python3-torch): %s' % e)
-    import torch
-    model, optimiser = tm.build(args.model, args.threads)
-    ti, tf = torch.from_numpy(images), torch.from_numpy(features)
-    if train:
-        tt = torch.from_numpy(targets)
-        return lambda: tm.train_step(model, optimiser, ti, tf, tt)
-    model.eval()
-
-    def infer():
-        with torch.inference_mode():
-            model(ti, tf)
-    return infer
+    from .torch_bench_worker import engine
+    return engine(kind, args.model, args.batch, args.threads)
 
 
 def _report(args, result, what):
@@ -290,7 +281,7 @@ def run_train(args):
         else:
             engines = {'ours': lambda: m.train_step(images, features, targets)}
         if args.vs_torch:
-            engines['torch'] = _torch_engines(args, images, features, targets, train=True)
+            engines['torch'] = _torch_engine(args, 'train')
         best, peer_info = _measure_with_peers(engines, args, 'train')
         profile = _profile(m, engines['ours'], best['ours'], args) if args.profile else None
     result = {'samples_per_s': best['ours'] * args.batch}
@@ -317,7 +308,7 @@ def run_infer(args):
     with Model(args.model, threads=args.threads) as m:
         engines = {'ours': lambda: m.predict(images, features)}
         if args.vs_torch:
-            engines['torch'] = _torch_engines(args, images, features, None, train=False)
+            engines['torch'] = _torch_engine(args, 'infer')
         best, peer_info = _measure_with_peers(engines, args, 'infer')
     result = {'latency_ms': 1000.0 / best['ours']}
     if args.vs_torch:
