@@ -158,7 +158,9 @@ E2E_API e2e_status_t e2e_collect_run(const e2e_collect_params_t* params,
     const e2e::data::CampaignResult r = e2e::data::run_campaign(
         campaign_config(p), e2e::capi::progress_bridge(p.progress, p.progress_user));
     e2e_collect_result_t v{};
-    v.struct_size = sizeof(v);
+    // The caller's size stays: an older caller that reuses the struct must not be told
+    // (and later written) the library's larger one.
+    v.struct_size = out->struct_size;
     v.episodes = r.episodes;
     v.observations = r.observations;
     v.recorded_episodes = r.recorded_episodes;

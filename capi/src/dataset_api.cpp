@@ -90,7 +90,9 @@ E2E_API e2e_status_t e2e_dataset_get_info(const e2e_dataset_t* dataset, e2e_data
     require_params(out, "out");
     const e2e::data::BatchReader& r = *dataset->reader;
     e2e_dataset_info_t v{};
-    v.struct_size = sizeof(v);
+    // The caller's size stays: an older caller that reuses the struct must not be told
+    // (and later written) the library's larger one.
+    v.struct_size = out->struct_size;
     v.items = r.items();
     v.steps = r.steps();
     v.height = r.height();
@@ -101,7 +103,7 @@ E2E_API e2e_status_t e2e_dataset_get_info(const e2e_dataset_t* dataset, e2e_data
     v.batch_size = r.batch_size();
     v.skipped_items = r.skipped_items();
     v.skipped_at_open = dataset->set->bad.total();
-    std::memcpy(out, &v, std::min<std::size_t>(out->struct_size, sizeof(v)));
+    e2e::capi::write_sized(v, out);
   });
 }
 

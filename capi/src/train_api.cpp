@@ -82,7 +82,9 @@ E2E_API e2e_status_t e2e_train_run(const e2e_train_params_t* params, e2e_train_r
     const e2e::train::TrainResult r =
         e2e::train::train_model(c, e2e::capi::progress_bridge(p.progress, p.progress_user));
     e2e_train_result_t v{};
-    v.struct_size = sizeof(v);
+    // The caller's size stays: an older caller that reuses the struct must not be told
+    // (and later written) the library's larger one.
+    v.struct_size = out->struct_size;
     v.epochs_completed = r.epochs_completed;
     v.epochs_run = r.epochs_run;
     v.best_epoch = r.best_epoch;
@@ -130,7 +132,9 @@ E2E_API e2e_status_t e2e_test_loss_run(const char* checkpoint_path, const char* 
                                        " outputs, a result holds " +
                                        std::to_string(E2E_MAX_OUTPUTS));
     e2e_test_loss_result_t v{};
-    v.struct_size = sizeof(v);
+    // The caller's size stays: an older caller that reuses the struct must not be told
+    // (and later written) the library's larger one.
+    v.struct_size = out->struct_size;
     v.loss = r.loss;
     v.outputs = static_cast<int32_t>(r.per_output.size());
     for (std::size_t i = 0; i < r.per_output.size(); ++i) {

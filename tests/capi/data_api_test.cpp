@@ -86,6 +86,10 @@ TEST(DataApi, CallersOfTheOlderStructsStillOpenAndReadASet) {
   info.skipped_items = -7;  // beyond the caller's struct: left alone
   ASSERT_EQ(e2e_dataset_get_info(ds, &info), E2E_OK);
   EXPECT_EQ(info.skipped_items, -7);
+  // Its size stays its own, so that a second call (the struct reused) writes no further.
+  EXPECT_EQ(info.struct_size, offsetof(e2e_dataset_info_t, skipped_items));
+  ASSERT_EQ(e2e_dataset_get_info(ds, &info), E2E_OK);
+  EXPECT_EQ(info.skipped_items, -7);
   EXPECT_EQ(info.batch_size, 4);
   EXPECT_GT(info.items, 4);
   Buffers b(info);
