@@ -1,5 +1,6 @@
 // e2e_map_*, e2e_route_*, e2e_route_follower_*: the road network over the C ABI.
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "capi/src/api_guard.hpp"
@@ -174,11 +175,14 @@ E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* r
     require_arg(path, "path");
     e2e::map::DrawOptions o;
     if (params) {
+      // Only the caller's struct_size bytes are its own; the rest are the defaults.
       require_params(params, "params");
-      require_finite(params->pixels_per_m, "params.pixels_per_m");
-      o.pixels_per_m = params->pixels_per_m;
-      o.show_lights = params->show_lights != 0;
-      o.show_signs = params->show_signs != 0;
+      e2e_draw_params_t v = default_draw_params();
+      std::memcpy(&v, params, params->struct_size);
+      require_finite(v.pixels_per_m, "params.pixels_per_m");
+      o.pixels_per_m = v.pixels_per_m;
+      o.show_lights = v.show_lights != 0;
+      o.show_signs = v.show_signs != 0;
     }
     e2e::map::write_map_png(map->network, route ? &route->route : nullptr, o, path);
   });
@@ -317,11 +321,14 @@ E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
     *out = nullptr;
     e2e::map::FollowerParams p;
     if (params) {
+      // Only the caller's struct_size bytes are its own; the rest are the defaults.
       require_params(params, "params");
-      require_finite(params->command_distance_m, "params.command_distance_m");
-      require_finite(params->max_deviation_m, "params.max_deviation_m");
-      p.command_distance_m = params->command_distance_m;
-      p.max_deviation_m = params->max_deviation_m;
+      e2e_follower_params_t v = default_follower_params();
+      std::memcpy(&v, params, params->struct_size);
+      require_finite(v.command_distance_m, "params.command_distance_m");
+      require_finite(v.max_deviation_m, "params.max_deviation_m");
+      p.command_distance_m = v.command_distance_m;
+      p.max_deviation_m = v.max_deviation_m;
     }
     *out = new e2e_route_follower{e2e::map::RouteFollower(route->route, p)};
   });
