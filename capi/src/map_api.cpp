@@ -123,11 +123,23 @@ E2E_API e2e_status_t e2e_map_locate_many(const e2e_map_t* map, const double* xyy
     if (n == 0) return;
     require_arg(xyyaw, "xyyaw");
     require_arg(out, "out");
+    // The caller's array is of its own struct size (an older caller's is shorter than ours):
+    // step through it at that stride, each element carrying the same size.
+    require_params(out, "out[0]");
+    const size_t stride = out->struct_size;
+    auto* bytes = reinterpret_cast<unsigned char*>(out);
     for (size_t i = 0; i < n; ++i) {
+      auto* element = reinterpret_cast<e2e_location_t*>(bytes + i * stride);
+      uint32_t size = 0;
+      std::memcpy(&size, element, sizeof(size));
+      if (size != stride)
+        fail(ErrorCode::kInvalidArg, "out[" + std::to_string(i) + "].struct_size " +
+                                         std::to_string(size) + " differs from out[0]'s " +
+                                         std::to_string(stride));
       const double* p = xyyaw + 3 * i;
       if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
         fail(ErrorCode::kInvalidArg, "point " + std::to_string(i) + " is not finite");
-      fill_location(locate(map->network, p[0], p[1], p[2]), out + i);
+      fill_location(locate(map->network, p[0], p[1], p[2]), element);
     }
   });
 }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "e2e/e2e.h"
 
@@ -55,6 +56,47 @@ TEST(MapParams, AnOlderDrawStructReadsOnlyItsOwnFields) {
   std::filesystem::remove(png);
   d.struct_size = sizeof(d);
   EXPECT_EQ(e2e_map_draw_png(map, nullptr, &d, png.c_str()), E2E_ERR_INVALID_ARG);
+  EXPECT_EQ(e2e_map_destroy(map), E2E_OK);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(MapParams, LocateManyStepsThroughTheCallersArrayAtItsOwnSize) {
+  e2e_map_t* map = nullptr;
+  ASSERT_EQ(e2e_map_load("town2", &map), E2E_OK) << e2e_last_error();
+  e2e_route_t* route = nullptr;
+  ASSERT_EQ(e2e_route_default(map, &route), E2E_OK);
+  double x = 0, y = 0, yaw = 0;
+  ASSERT_EQ(e2e_route_start(route, &x, &y, &yaw), E2E_OK);
+  const double poses[9] = {x, y, yaw, x, y, yaw, x, y, yaw};
+  // An older caller's elements end before speed_limit_kmh.
+  const size_t old_size = offsetof(e2e_location_t, speed_limit_kmh);
+  std::vector<unsigned char> buf(3 * old_size + 16, 0xAB);
+  for (int i = 0; i < 3; ++i) {
+    const uint32_t size = static_cast<uint32_t>(old_size);
+    std::memcpy(buf.data() + i * old_size, &size, sizeof(size));
+  }
+  ASSERT_EQ(e2e_map_locate_many(map, poses, 3, reinterpret_cast<e2e_location_t*>(buf.data())),
+            E2E_OK)
+      << e2e_last_error();
+  for (int i = 0; i < 3; ++i) {
+    e2e_location_t loc{};
+    std::memcpy(&loc, buf.data() + i * old_size, old_size);
+    EXPECT_EQ(loc.struct_size, old_size) << i;
+    EXPECT_EQ(loc.found, 1) << i;
+    EXPECT_GE(loc.lane_index, 0) << i;
+  }
+  for (size_t k = 3 * old_size; k < buf.size(); ++k) EXPECT_EQ(buf[k], 0xAB) << k;
+  // Elements of different sizes are an error naming the first that differs.
+  const uint32_t other = sizeof(e2e_location_t);
+  std::memcpy(buf.data() + 2 * old_size, &other, sizeof(other));
+  EXPECT_EQ(e2e_map_locate_many(map, poses, 3, reinterpret_cast<e2e_location_t*>(buf.data())),
+            E2E_ERR_INVALID_ARG);
+  EXPECT_NE(std::string(e2e_last_error()).find("out[2].struct_size"), std::string::npos)
+      << e2e_last_error();
+  EXPECT_EQ(e2e_route_destroy(route), E2E_OK);
   EXPECT_EQ(e2e_map_destroy(map), E2E_OK);
 }
 

@@ -62,7 +62,9 @@ typedef struct e2e_location {
 /* Locates a pose among the driving lanes. yaw (radians) resolves overlapping junction lanes. */
 E2E_API e2e_status_t e2e_map_locate(const e2e_map_t* map, double x, double y, double yaw,
                                     e2e_location_t* out);
-/* n poses as x, y, yaw triples; out holds n locations (each with struct_size set by the caller). */
+/* n poses as x, y, yaw triples; out holds n locations, each with struct_size set by the caller to
+ * the same value, and the elements are that many bytes apart (an older caller's shorter struct
+ * is stepped through at its own size). */
 E2E_API e2e_status_t e2e_map_locate_many(const e2e_map_t* map, const double* xyyaw, size_t n,
                                          e2e_location_t* out);
 /* The id of road road_index as written in the file, into buf (size query: buf NULL). */
@@ -127,7 +129,8 @@ typedef struct e2e_follower_params {
 
 E2E_API e2e_status_t e2e_follower_default_params(e2e_follower_params_t* params);
 E2E_API e2e_status_t e2e_follower_default_params_sized(e2e_follower_params_t* params, size_t size);
-#define e2e_follower_default_params(params) e2e_follower_default_params_sized((params), sizeof(*(params)))
+#define e2e_follower_default_params(params) \
+  e2e_follower_default_params_sized((params), sizeof(*(params)))
 E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
                                                const e2e_follower_params_t* params,
                                                e2e_route_follower_t** out);
