@@ -8,6 +8,8 @@
 #include <span>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "capi/src/api_guard.hpp"
 #include "capi/src/world_handle.hpp"
@@ -131,6 +133,21 @@ E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_c
     }
     if (n == 0) return;
     require_arg(worlds, "worlds");
+    // A world twice would be stepped by two threads at once.
+    {
+      std::vector<std::pair<const e2e_world_t*, size_t>> seen(n);
+      for (size_t i = 0; i < n; ++i) {
+        require_arg(worlds[i], ("worlds[" + std::to_string(i) + "]").c_str());
+        seen[i] = {worlds[i], i};
+      }
+      std::sort(seen.begin(), seen.end());
+      for (size_t k = 1; k < n; ++k)
+        if (seen[k].first == seen[k - 1].first)
+          fail(ErrorCode::kInvalidArg,
+               "worlds[" + std::to_string(std::min(seen[k - 1].second, seen[k].second)) +
+                   "] and worlds[" + std::to_string(std::max(seen[k - 1].second, seen[k].second)) +
+                   "] are the same world");
+    }
     if (p.threads < 0) {
       fail(ErrorCode::kInvalidArg,
            "params.threads must be 0 (all cores) or positive, got " + std::to_string(p.threads));

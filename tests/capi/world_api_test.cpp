@@ -303,6 +303,19 @@ TEST(WorldApiStepMany, AutoResetAndErrorsNameTheWorld) {
   EXPECT_TRUE(contains(e2e_last_error(), "worlds[2]: control.steer")) << e2e_last_error();
   sp.threads = -1;
   EXPECT_EQ(e2e_world_step_many(worlds, controls, kN, &sp), E2E_ERR_INVALID_ARG);
+  // One world twice (two threads would step it at once) or a NULL one: refused before any step.
+  sp.threads = 2;
+  ASSERT_EQ(e2e_world_get_measurements(worlds[0], &m), E2E_OK);
+  const uint64_t before = m.step;
+  e2e_world_t* twice[kN] = {worlds[0], worlds[1], worlds[0]};
+  EXPECT_EQ(e2e_world_step_many(twice, nullptr, kN, &sp), E2E_ERR_INVALID_ARG);
+  EXPECT_TRUE(contains(e2e_last_error(), "worlds[0] and worlds[2] are the same world"))
+      << e2e_last_error();
+  ASSERT_EQ(e2e_world_get_measurements(worlds[0], &m), E2E_OK);
+  EXPECT_EQ(m.step, before);
+  e2e_world_t* with_null[kN] = {worlds[0], nullptr, worlds[2]};
+  EXPECT_EQ(e2e_world_step_many(with_null, nullptr, kN, &sp), E2E_ERR_INVALID_ARG);
+  EXPECT_TRUE(contains(e2e_last_error(), "worlds[1]")) << e2e_last_error();
   for (auto* w : worlds) EXPECT_EQ(e2e_world_destroy(w), E2E_OK);
 }
 
