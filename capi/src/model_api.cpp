@@ -145,9 +145,19 @@ E2E_API e2e_status_t e2e_model_input_sizes(const e2e_model_t* model, size_t samp
                                            size_t* output_count) {
   return api_call("e2e_model_input_sizes", [&] {
     const e2e::nn::Model& m = model_of(model);
-    if (image_bytes) *image_bytes = samples * m.image_bytes_per_sample();
-    if (feature_count) *feature_count = samples * m.features_per_sample();
-    if (output_count) *output_count = samples * static_cast<size_t>(m.outputs());
+    // A count whose product does not fit size_t would wrap to a small, wrong buffer size.
+    const auto times = [&](std::size_t per, const char* what) {
+      if (per != 0 && samples > std::numeric_limits<std::size_t>::max() / per)
+        e2e::fail(e2e::ErrorCode::kInvalidArg, "samples = " + std::to_string(samples) + ": the " +
+                                                   what + " count overflows size_t");
+      return samples * per;
+    };
+    const std::size_t images = times(m.image_bytes_per_sample(), "image byte");
+    const std::size_t features = times(m.features_per_sample(), "feature");
+    const std::size_t outputs = times(static_cast<std::size_t>(m.outputs()), "output");
+    if (image_bytes) *image_bytes = images;
+    if (feature_count) *feature_count = features;
+    if (output_count) *output_count = outputs;
   });
 }
 

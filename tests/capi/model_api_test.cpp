@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -302,6 +303,21 @@ TEST_F(ModelApi, LayerProfileWithSizeQueryAndOlderStructs) {
       E2E_ERR_ABI_MISMATCH);
   EXPECT_EQ(e2e_model_layer_profile(model_, out.data(), count, 2, &count), E2E_ERR_INVALID_ARG);
   EXPECT_EQ(e2e_model_set_profiling(nullptr, 1), E2E_ERR_INVALID_ARG);
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(ModelApi, InputSizesThatOverflowAreRefused) {
+  size_t ib = 7, fc = 7, oc = 7;
+  const size_t huge = std::numeric_limits<size_t>::max() / 100;  // x 576 image bytes wraps
+  EXPECT_EQ(e2e_model_input_sizes(model_, huge, &ib, &fc, &oc), E2E_ERR_INVALID_ARG);
+  EXPECT_NE(last_error().find("overflows"), std::string::npos) << last_error();
+  EXPECT_EQ(ib, 7u);  // nothing written
+  ASSERT_EQ(e2e_model_input_sizes(model_, 3, &ib, &fc, &oc), E2E_OK);
+  EXPECT_EQ(ib, 3u * 12 * 16 * 3);
+  EXPECT_EQ(oc, 9u);
 }
 
 }  // namespace
