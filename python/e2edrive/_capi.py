@@ -22,6 +22,17 @@ def _fn(lib, name, restype, *argtypes):
     f.argtypes = list(argtypes)
 
 
+def _fn_defaults(lib, name, cls):
+    """lib.<name>(byref(params)) fills params with the defaults through <name>_sized and the
+    size of this wrapper's structure, so that a library newer than the wrapper (whose struct has
+    grown) writes only the bytes the wrapper's structure has (e2e_base.h: ..._sized)."""
+    sized = getattr(lib, name + '_sized')
+    sized.restype = c_status
+    sized.argtypes = [C.POINTER(cls), C.c_size_t]
+    size = C.sizeof(cls)
+    setattr(lib, name, lambda params: sized(params, size))
+
+
 def declare(lib):
     # ---- base (e2e_base.h) ----
     _fn(lib, 'e2e_status_string', C.c_char_p, C.c_int)  # const char* e2e_status_string(e2e_status_t);
@@ -107,7 +118,7 @@ def _declare_map(lib):
     # e2e_status_t e2e_map_export_xodr(const e2e_map_t* map, const char* path);
     _fn(lib, 'e2e_map_export_xodr', c_status, VP, C.c_char_p)
     # e2e_status_t e2e_draw_default_params(e2e_draw_params_t* params);
-    _fn(lib, 'e2e_draw_default_params', c_status, P(DrawParams))
+    _fn_defaults(lib, 'e2e_draw_default_params', DrawParams)
     # e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* route, const e2e_draw_params_t* params, const char* path);
     _fn(lib, 'e2e_map_draw_png', c_status, VP, VP, P(DrawParams), C.c_char_p)
     # e2e_status_t e2e_route_plan(const e2e_map_t* map, double x0, double y0, double yaw0, double x1, double y1, e2e_route_t** out);
@@ -127,7 +138,7 @@ def _declare_map(lib):
     # e2e_status_t e2e_route_polyline(const e2e_route_t* route, double step_m, double* buf, size_t cap_points, size_t* n_points);
     _fn(lib, 'e2e_route_polyline', c_status, VP, D, P(D), S, P(S))
     # e2e_status_t e2e_follower_default_params(e2e_follower_params_t* params);
-    _fn(lib, 'e2e_follower_default_params', c_status, P(FollowerParams))
+    _fn_defaults(lib, 'e2e_follower_default_params', FollowerParams)
     # e2e_status_t e2e_route_follower_create(const e2e_route_t* route, const e2e_follower_params_t* params, e2e_route_follower_t** out);
     _fn(lib, 'e2e_route_follower_create', c_status, VP, P(FollowerParams), P(VP))
     # e2e_status_t e2e_route_follower_destroy(e2e_route_follower_t* follower);
@@ -163,7 +174,7 @@ def _declare_model(lib):
     P, S, VP, F = C.POINTER, C.c_size_t, C.c_void_p, C.c_float
     U8, CS = C.POINTER(C.c_uint8), C.c_char_p
     # e2e_status_t e2e_model_default_params(e2e_model_params_t* params);
-    _fn(lib, 'e2e_model_default_params', c_status, P(ModelParams))
+    _fn_defaults(lib, 'e2e_model_default_params', ModelParams)
     # e2e_status_t e2e_model_create(const char* spec, const e2e_model_params_t* params, e2e_model_t** out);
     _fn(lib, 'e2e_model_create', c_status, CS, P(ModelParams), P(VP))
     # e2e_status_t e2e_model_load(const char* path, const e2e_model_params_t* params, e2e_model_t** out);
@@ -302,7 +313,7 @@ class StepManyParams(C.Structure):
 def _declare_world(lib):
     P, S, VP, F = C.POINTER, C.c_size_t, C.c_void_p, C.c_float
     # e2e_status_t e2e_world_default_params(e2e_world_params_t* params);
-    _fn(lib, 'e2e_world_default_params', c_status, P(WorldParams))
+    _fn_defaults(lib, 'e2e_world_default_params', WorldParams)
     # e2e_status_t e2e_world_create(e2e_world_t** out);
     _fn(lib, 'e2e_world_create', c_status, P(VP))
     # e2e_status_t e2e_world_destroy(e2e_world_t* world);
@@ -343,7 +354,7 @@ def _declare_world(lib):
     _fn(lib, 'e2e_world_draw_topdown', c_status, VP, C.c_double, P(C.c_uint8), S, P(S),
         P(C.c_int32), P(C.c_int32))
     # e2e_status_t e2e_step_many_default_params(e2e_step_many_params_t* params);
-    _fn(lib, 'e2e_step_many_default_params', c_status, P(StepManyParams))
+    _fn_defaults(lib, 'e2e_step_many_default_params', StepManyParams)
     # e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_control_t* controls, size_t n, const e2e_step_many_params_t* params);
     _fn(lib, 'e2e_world_step_many', c_status, P(VP), VP, S, P(StepManyParams))
     # e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out);
@@ -415,7 +426,7 @@ class EvalSummary(C.Structure):
 def _declare_eval(lib):
     P, VP = C.POINTER, C.c_void_p
     # e2e_status_t e2e_eval_default_params(e2e_eval_params_t* params);
-    _fn(lib, 'e2e_eval_default_params', c_status, P(EvalParams))
+    _fn_defaults(lib, 'e2e_eval_default_params', EvalParams)
     # e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** out);
     _fn(lib, 'e2e_eval_run', c_status, P(EvalParams), P(VP))
     # e2e_status_t e2e_eval_destroy(e2e_eval_t* eval);
@@ -493,21 +504,21 @@ class DatasetInfo(C.Structure):
 def _declare_data(lib):
     P, VP, S, CP = C.POINTER, C.c_void_p, C.c_size_t, C.c_char_p
     # e2e_status_t e2e_collect_default_params(e2e_collect_params_t* params);
-    _fn(lib, 'e2e_collect_default_params', c_status, P(CollectParams))
+    _fn_defaults(lib, 'e2e_collect_default_params', CollectParams)
     # e2e_status_t e2e_collect_run(const e2e_collect_params_t* params, e2e_collect_result_t* out);
     _fn(lib, 'e2e_collect_run', c_status, P(CollectParams), P(CollectResult))
     # e2e_status_t e2e_data_read_default_params(e2e_data_read_params_t* params);
-    _fn(lib, 'e2e_data_read_default_params', c_status, P(DataReadParams))
+    _fn_defaults(lib, 'e2e_data_read_default_params', DataReadParams)
     # e2e_status_t e2e_data_stats(const char* recording_dir, const e2e_data_read_params_t* params,
     #                             char* json, size_t cap, size_t* needed);
     _fn(lib, 'e2e_data_stats', c_status, CP, P(DataReadParams), CP, S, P(S))
     # e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params);
-    _fn(lib, 'e2e_prepare_default_params', c_status, P(PrepareParams))
+    _fn_defaults(lib, 'e2e_prepare_default_params', PrepareParams)
     # e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepare_params_t* params,
     #                              char* json, size_t cap, size_t* needed);
     _fn(lib, 'e2e_prepare_run', c_status, CP, P(PrepareParams), CP, S, P(S))
     # e2e_status_t e2e_dataset_default_params(e2e_dataset_params_t* params);
-    _fn(lib, 'e2e_dataset_default_params', c_status, P(DatasetParams))
+    _fn_defaults(lib, 'e2e_dataset_default_params', DatasetParams)
     # e2e_status_t e2e_dataset_open(const char* set_dir, const e2e_dataset_params_t* params,
     #                               e2e_dataset_t** out);
     _fn(lib, 'e2e_dataset_open', c_status, CP, P(DatasetParams), P(VP))
@@ -568,11 +579,11 @@ class TestLossResult(C.Structure):
 def _declare_train(lib):
     P, CP = C.POINTER, C.c_char_p
     # e2e_status_t e2e_train_default_params(e2e_train_params_t* params);
-    _fn(lib, 'e2e_train_default_params', c_status, P(TrainParams))
+    _fn_defaults(lib, 'e2e_train_default_params', TrainParams)
     # e2e_status_t e2e_train_run(const e2e_train_params_t* params, e2e_train_result_t* out);
     _fn(lib, 'e2e_train_run', c_status, P(TrainParams), P(TrainResult))
     # e2e_status_t e2e_test_loss_default_params(e2e_test_loss_params_t* params);
-    _fn(lib, 'e2e_test_loss_default_params', c_status, P(TestLossParams))
+    _fn_defaults(lib, 'e2e_test_loss_default_params', TestLossParams)
     # e2e_status_t e2e_test_loss_run(const char* checkpoint_path, const char* set_dir,
     #                                const e2e_test_loss_params_t* params,
     #                                e2e_test_loss_result_t* out);
