@@ -21,6 +21,15 @@ extern "C" {
 /* Bumped on any change that breaks binary compatibility; front ends refuse a different one. */
 #define E2E_ABI_VERSION 1
 
+/* Structs carry their size (struct_size, first) and only ever grow at the end, so that a caller
+ * built against older headers keeps working:
+ * - parameter structs: the library reads the caller's struct_size bytes and takes its defaults for
+ *   the rest (fill them with e2e_*_default_params, whose _sized twin takes the caller's size);
+ * - result and info structs: the caller sets struct_size; the library writes that many bytes at
+ *   most and leaves struct_size as the caller set it, so the struct can be reused;
+ * - arrays of structs: every element carries the same struct_size, which is also their stride;
+ * - a struct_size larger than this library's is E2E_ERR_ABI_MISMATCH. */
+
 typedef enum e2e_status {
   E2E_OK = 0,
   E2E_ERR_INVALID_ARG = -1,
