@@ -48,7 +48,9 @@ std::string BatchReader::read_step(const EpisodeRecord& ep, const LogRow& row, i
       if (kind == Augmentation::kNone) {
         cv::cvtColor(cached, out, cv::COLOR_BGR2RGB);
       } else {
-        cv::Mat bgr = cached.clone();
+        // One buffer per decoding thread, reused: no allocation per augmented frame.
+        thread_local cv::Mat bgr;
+        cached.copyTo(bgr);
         apply_augmentation(bgr, kind, augment_seed);
         cv::cvtColor(bgr, out, cv::COLOR_BGR2RGB);
       }

@@ -67,9 +67,12 @@ TEST(PixelCache, BatchesAreTheDecodedOnesAugmentedAlike) {
       EXPECT_EQ(decoded[b].targets, cached[b].targets);
     }
   }
-  // The cache is read, not the PNGs: with them gone the batches still come.
+  // The cache is read, not the PNGs: with them gone the same batches still come.
+  const std::vector<Batch> before = epoch(set, false, cache);
   for (const auto& ep : set->episodes) fs::remove_all(ep.dir + "/images");
-  EXPECT_EQ(epoch(set, false, cache).size(), epoch(set, false, cache).size());
+  const std::vector<Batch> after = epoch(set, false, cache);
+  ASSERT_EQ(before.size(), after.size());
+  for (std::size_t b = 0; b < before.size(); ++b) EXPECT_EQ(before[b].images, after[b].images) << b;
 }
 
 TEST(PixelCache, AStaleOrBrokenCacheIsNotUsed) {

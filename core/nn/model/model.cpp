@@ -260,7 +260,9 @@ void Model::add_flops(std::size_t k, bool backward) {
 void Model::run_forward(const RunContext& ctx) {
   const std::size_t n = layers_.size();
   for (const auto& [i, j] : runs_) {
-    const auto start = std::chrono::steady_clock::now();
+    // The clock is read only while profiling: this runs on every step.
+    const auto start =
+        profiling_ ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     if (j == i + 1) {
       layers_[i]->forward(layer_data_[i], ctx);
       if (profiling_) {
@@ -301,7 +303,9 @@ void Model::run_backward(const RunContext& ctx) {
   const std::size_t n = layers_.size();
   for (auto run = runs_.rbegin(); run != runs_.rend(); ++run) {
     const auto [i, j] = *run;
-    const auto start = std::chrono::steady_clock::now();
+    // The clock is read only while profiling: this runs on every step.
+    const auto start =
+        profiling_ ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     if (j == i + 1) {
       if (runs_backward(i)) layers_[i]->backward(layer_data_[i], ctx);
       if (profiling_ && runs_backward(i)) {
