@@ -63,15 +63,16 @@ std::string init_identity(const std::string& path) {
   return std::string("checkpoint crc32 ") + crc;
 }
 
-// Copies the checkpoint's convolutional weights into `model`'s parameters of the same name and
-// shape; Error(kInvalidArg) when none fits (another image size or extractor).
-void warm_start(nn::Model& model, const std::string& path) {
+// Copies the checkpoint's convolutional weights (every weight with `all`) into `model`'s
+// parameters of the same name and shape; Error(kInvalidArg) when none fits (another image size or
+// extractor).
+void warm_start(nn::Model& model, const std::string& path, bool all) {
   const std::unique_ptr<nn::Model> from = nn::load_checkpoint(path, nn::ModelOptions{});
   nn::ParameterSet& to = model.parameters();
   int copied = 0;
   for (std::size_t i = 0; i < to.infos().size(); ++i) {
     const nn::ParameterInfo& info = to.infos()[i];
-    if (info.name.rfind("conv", 0) != 0) continue;
+    if (!all && info.name.rfind("conv", 0) != 0) continue;
     const int j = from->parameters().find(info.name);
     if (j < 0) continue;
     const nn::ParameterInfo& src = from->parameters().infos()[static_cast<std::size_t>(j)];
@@ -80,8 +81,9 @@ void warm_start(nn::Model& model, const std::string& path) {
     ++copied;
   }
   if (copied == 0)
-    fail(ErrorCode::kInvalidArg, path + ": the checkpoint has no convolutional layer of the same " +
-                                     "name and shape as the model's (warm start)");
+    fail(ErrorCode::kInvalidArg, path + ": the checkpoint has no " +
+                                     (all ? "parameter" : "convolutional layer") +
+                                     " of the same name and shape as the model's (warm start)");
   to.mark_changed();
 }
 
@@ -105,6 +107,7 @@ std::map<std::string, std::string> run_identity(const TrainConfig& c, const nn::
                                               {"max_batches", std::to_string(c.max_batches)}};
   // Only warm starts name it: the runs made before resume as they were.
   if (!c.init_from.empty()) identity["init_from"] = init_identity(c.init_from);
+  if (!c.init_from.empty() && c.init_all) identity["init_all"] = "1";
   if (c.shared_frames && model.spec().sequence > 1) identity["shared_frames"] = "runs of 8";
   return identity;
 }
@@ -232,7 +235,7 @@ void Run::open_or_resume() {
     state_.identity = identity;
     state_.model_name = spec.name;
     state_.outputs = output_names(*model_);
-    if (!c_.init_from.empty()) warm_start(*model_, c_.init_from);
+    if (!c_.init_from.empty()) warm_start(*model_, c_.init_from, c_.init_all);
     std::error_code ec;
     fs::create_directories(layout_.epochs_dir(), ec);
     if (ec)

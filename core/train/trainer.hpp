@@ -33,6 +33,9 @@ struct TrainConfig {
   // A warm start: a new run's convolutional layers take the weights of this checkpoint's layers
   // of the same name and shape (the CNN-LSTM's extractor from a trained CNN); "": none.
   std::string init_from;
+  // With init_from: every parameter of the same name and shape takes the checkpoint's weights,
+  // not only the convolutional ones (a fine-tune of a whole trained model: DAgger's rounds).
+  bool init_all = false;
   // CNN-LSTM training on runs of neighbouring windows, each distinct frame through the
   // convolutional layers once (data/batch_reader.hpp), and validation on shared frames with
   // every window's own augmentation (the plain pass's loss). The default: on a 10-episode subset

@@ -297,6 +297,53 @@ TEST(Trainer, AWarmStartTakesTheConvolutionalWeightsOfTheCheckpoint) {
   EXPECT_THROW(train_model(none), Error);
 }
 
+// --init-from with --init-all: a fine-tune; every layer starts from the checkpoint, the dense
+// ones too (a plain warm start leaves them freshly initialised).
+TEST(Trainer, AFineTuneTakesEveryWeightOfTheCheckpoint) {
+  const std::string base = fresh_dir("base"), tuned = fresh_dir("tuned"),
+                    warm = fresh_dir("warm");
+  TrainConfig c = tiny_config(base);
+  c.epochs = 1;
+  train_model(c);
+  TrainConfig f = tiny_config(tuned);
+  f.epochs = 1;
+  f.max_batches = 1;
+  f.learning_rate = 1e-12;  // one step that leaves the weights as they started
+  f.seed = 7;               // another initialisation than the base run's
+  f.init_from = base + "/best.e2e";
+  f.init_all = true;
+  train_model(f);
+  TrainConfig w = f;
+  w.out_dir = warm;
+  w.init_all = false;
+  train_model(w);
+  nn::ModelOptions mo;
+  const auto from = nn::load_checkpoint(base + "/best.e2e", mo);
+  const auto all = nn::load_checkpoint(tuned + "/best.e2e", mo);
+  const auto conv_only = nn::load_checkpoint(warm + "/best.e2e", mo);
+  int dense = 0;
+  for (std::size_t p = 0; p < from->parameters().infos().size(); ++p) {
+    const nn::ParameterInfo& info = from->parameters().infos()[p];
+    const int i = static_cast<int>(p);
+    ASSERT_EQ(all->parameters().find(info.name), i);
+    for (std::size_t k = 0; k < info.size; ++k)
+      ASSERT_NEAR(all->parameters().value(i)[k], from->parameters().value(i)[k], 1e-6)
+          << info.name << " " << k;
+    if (info.name.rfind("conv", 0) == 0 || info.size == 0) continue;
+    ++dense;
+    bool differs = false;
+    for (std::size_t k = 0; k < info.size && !differs; ++k)
+      differs = conv_only->parameters().value(i)[k] != from->parameters().value(i)[k];
+    EXPECT_TRUE(differs) << info.name << " came from the checkpoint without init_all";
+  }
+  EXPECT_GT(dense, 0);
+  // Part of the run's identity: a resume must name it again.
+  TrainConfig again = f;
+  again.resume = true;
+  again.init_all = false;
+  EXPECT_THROW(train_model(again), Error);
+}
+
 TEST(Trainer, SharedFramesTrainTheSequenceModel) {
   const std::string run = fresh_dir("run");
   TrainConfig c = tiny_config(run, kSetLstm);

@@ -50,6 +50,8 @@ typedef struct e2e_train_params {
                             once; 0: every window on its own (before ABI 1.x's default) */
   int32_t pixel_cache;   /* default 0; 1: decode the set's images once into SET/pixels.cache and
                             read them from there (the same batches; docs/TRAIN.md) */
+  int32_t init_all;      /* default 0; 1: with init_from, every parameter of the same name and
+                            shape starts from the checkpoint (a fine-tune: DAgger's rounds) */
 } e2e_train_params_t;
 
 typedef struct e2e_train_result {

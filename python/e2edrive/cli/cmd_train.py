@@ -45,6 +45,9 @@ def register(sub):
     p.add_argument('--init-from', metavar='RUN/best.e2e',
                    help="warm start: a new run's convolutional layers from this checkpoint's (the "
                         "CNN-LSTM's extractor from a trained CNN)")
+    p.add_argument('--init-all', action='store_true',
+                   help='with --init-from: every layer of the same name and shape starts from '
+                        'the checkpoint (a fine-tune), not only the convolutional ones')
     p.add_argument('--shared-frames', action=argparse.BooleanOptionalAction, default=True,
                    help='cnn_lstm: train on runs of neighbouring windows, each distinct frame '
                         'through the convolutions once (about 3x fewer CNN passes; the '
@@ -80,6 +83,8 @@ def _check(args):
                              % (name.replace('_', '-'), low, getattr(args, name)))
     if args.init_from is not None and not os.path.isfile(args.init_from):
         raise UsageError('--init-from %s: no such checkpoint' % args.init_from)
+    if args.init_all and args.init_from is None:
+        raise UsageError('--init-all needs --init-from CHECKPOINT')
     if not args.lr > 0:
         raise UsageError('--lr must be positive, got %g' % args.lr)
     if not args.clip_norm >= 0:
@@ -102,7 +107,8 @@ def run(args):
                        seed=args.seed, threads=args.threads, reader_threads=args.reader_threads,
                        resume=args.resume, patience=args.patience, learning_rate=args.lr,
                        clip_norm=args.clip_norm, max_batches=args.max_batches,
-                       init_from=args.init_from, shared_frames=args.shared_frames,
+                       init_from=args.init_from, init_all=args.init_all,
+                       shared_frames=args.shared_frames,
                        pixel_cache=args.pixel_cache, progress=bar,
                        on_epoch=on_epoch)
     finally:
