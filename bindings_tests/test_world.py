@@ -34,6 +34,23 @@ def test_expert_drives_a_short_episode(world):
     assert all(s in ('green', 'yellow', 'red') for s, _, _ in world.lights())
 
 
+def test_the_expert_labels_where_the_caller_drives(world):
+    """World.expert_label (DAgger's labeller): the label after the caller's own steps is the one
+    the expert gives where it drove itself; once the episode is over it is an error."""
+    world.reset(town='town2', vehicles=3, seed=4, time_limit_s=3.0)
+    labels = [world.step_expert()[0] for _ in range(30)]
+    world.reset(town='town2', vehicles=3, seed=4, time_limit_s=3.0)
+    for t, (steer, throttle, brake) in enumerate(labels):
+        if t % 7 == 0:
+            label, applied, noisy = world.expert_label()
+            assert label == pytest.approx(labels[t], abs=0) and applied == label and not noisy
+        world.step(steer, throttle, brake)
+    while not world.done:
+        world.step(0.0, 0.0, 1.0)
+    with pytest.raises(E2EError, match='episode is over'):
+        world.expert_label()
+
+
 def test_errors_name_what_is_wrong(world):
     with pytest.raises(E2EError, match='e2e_world_reset first'):
         world.step()

@@ -77,6 +77,17 @@ E2E_API e2e_status_t e2e_world_step_expert(e2e_world_t* world, e2e_control_t* ex
   });
 }
 
+E2E_API e2e_status_t e2e_world_expert_label(e2e_world_t* world, e2e_control_t* label_out,
+                                            e2e_control_t* applied_out, int32_t* noisy_out) {
+  return api_call("e2e_world_expert_label", [&] {
+    e2e_world& w = world_with_episode(world);
+    const e2e::agents::ExpertStep& s = e2e::capi::expert_decision(w);
+    if (label_out) *label_out = e2e::capi::to_c_control(s.expert);
+    if (applied_out) *applied_out = e2e::capi::to_c_control(s.applied);
+    if (noisy_out) *noisy_out = s.noisy ? 1 : 0;
+  });
+}
+
 E2E_API e2e_status_t e2e_world_get_measurements(const e2e_world_t* world, e2e_measurements_t* out) {
   return api_call("e2e_world_get_measurements", [&] {
     const e2e_world& w = world_with_episode(world);

@@ -75,6 +75,7 @@ void reset_world(e2e_world& w, const e2e_world_params_t& p) {
   const CameraSettings cameras = camera_settings(p);
   w.has_episode = false;
   w.expert.reset();
+  w.decision.reset();
   w.expert.emplace(agents::AutopilotParams{}, s.noise);
   w.world.reset(s.config);
   w.expert->reset(w.world, p.seed);
@@ -93,15 +94,23 @@ void reset_world(e2e_world& w, const e2e_world_params_t& p) {
   w.has_episode = true;
 }
 
-void step_world(e2e_world& w, const e2e_control_t& control) {
+const agents::ExpertStep& expert_decision(e2e_world& w) {
   require_running(w);
+  if (!w.decision) w.decision = w.expert->decide(w.world);
+  return *w.decision;
+}
+
+void step_world(e2e_world& w, const e2e_control_t& control) {
+  expert_decision(w);  // the expert follows the car while the caller drives
   w.world.step(from_c_control(control));
+  w.decision.reset();
   account_step(w);
 }
 
 agents::ExpertStep step_world_expert(e2e_world& w) {
-  require_running(w);
-  const agents::ExpertStep s = w.expert->step(w.world);
+  const agents::ExpertStep s = expert_decision(w);
+  w.world.step(s.applied);
+  w.decision.reset();
   account_step(w);
   return s;
 }

@@ -26,6 +26,10 @@ struct RewardPenalties {
 struct e2e_world {
   e2e::world::World world;
   std::optional<e2e::agents::ExpertDriver> expert;
+  // The expert's decision for the current state, asked once per step whoever drives (so that its
+  // state, a speed integral and its stop and yellow-light decisions, follows the car and its
+  // label for a state does not depend on who drove there; DAgger's labeller).
+  std::optional<e2e::agents::ExpertStep> decision;
   // The last reset's parameters, with their strings owned here (params.town / .weather point
   // into these).
   e2e_world_params_t params{};
@@ -52,6 +56,9 @@ void reset_world(e2e_world& w, const e2e_world_params_t& p);
 // A step with the caller's command / with the expert; then the reward bookkeeping.
 void step_world(e2e_world& w, const e2e_control_t& control);
 agents::ExpertStep step_world_expert(e2e_world& w);
+// The expert's label (and what it would apply) for the state the car is in now, without stepping;
+// kBadState once the episode is over.
+const agents::ExpertStep& expert_decision(e2e_world& w);
 
 e2e_control_t to_c_control(const world::VehicleControl& c);
 

@@ -324,6 +324,8 @@ def _declare_world(lib):
     _fn(lib, 'e2e_world_step', c_status, VP, P(Control))
     # e2e_status_t e2e_world_step_expert(e2e_world_t* world, e2e_control_t* expert_label_out, int32_t* noisy_out);
     _fn(lib, 'e2e_world_step_expert', c_status, VP, P(Control), P(C.c_int32))
+    # e2e_status_t e2e_world_expert_label(e2e_world_t* world, e2e_control_t* label_out, e2e_control_t* applied_out, int32_t* noisy_out);
+    _fn(lib, 'e2e_world_expert_label', c_status, VP, P(Control), P(Control), P(C.c_int32))
     # e2e_status_t e2e_world_get_measurements(const e2e_world_t* world, e2e_measurements_t* out);
     _fn(lib, 'e2e_world_get_measurements', c_status, VP, P(Measurements))
     # e2e_status_t e2e_world_observation(const e2e_world_t* world, float* buf, size_t cap, size_t* needed);

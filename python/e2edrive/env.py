@@ -152,6 +152,11 @@ class Env:
         out[4]['noisy'] = noisy
         return out
 
+    def expert_label(self):
+        """The expert's clean command (steer, throttle, brake) for the state the car is in now,
+        whoever drove there, without stepping (World.expert_label): DAgger's labels."""
+        return self._world.expert_label()[0]
+
     def _after_step(self):
         obs = self._observe()
         s = self._world.status_struct()

@@ -124,6 +124,18 @@ class World(Handle):
         lab = self._label
         return (lab.steer, lab.throttle, lab.brake), bool(self._noisy.value)
 
+    def expert_label(self):
+        """The expert as a labeller (DAgger): (label, applied, noisy) for the state the car is in
+        now, whoever drove it there, without stepping: its clean command as (steer, throttle,
+        brake), what it would apply there with its noise, and whether noise changes it. E2EError
+        (BAD_STATE) once the episode is over: the expert cannot say how to rejoin the route."""
+        applied = _capi.Control()
+        check(self._lib.e2e_world_expert_label(self, C.byref(self._label), C.byref(applied),
+                                               C.byref(self._noisy)))
+        lab = self._label
+        return ((lab.steer, lab.throttle, lab.brake), (applied.steer, applied.throttle,
+                                                       applied.brake), bool(self._noisy.value))
+
     def observation(self, out):
         """Writes the observation vector into `out`, a ctypes float array of OBS_SIZE."""
         check(self._lib.e2e_world_observation(self, out, len(out), None))

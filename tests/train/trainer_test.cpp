@@ -300,8 +300,7 @@ TEST(Trainer, AWarmStartTakesTheConvolutionalWeightsOfTheCheckpoint) {
 // --init-from with --init-all: a fine-tune; every layer starts from the checkpoint, the dense
 // ones too (a plain warm start leaves them freshly initialised).
 TEST(Trainer, AFineTuneTakesEveryWeightOfTheCheckpoint) {
-  const std::string base = fresh_dir("base"), tuned = fresh_dir("tuned"),
-                    warm = fresh_dir("warm");
+  const std::string base = fresh_dir("base"), tuned = fresh_dir("tuned"), warm = fresh_dir("warm");
   TrainConfig c = tiny_config(base);
   c.epochs = 1;
   train_model(c);

@@ -91,6 +91,14 @@ E2E_API e2e_status_t e2e_world_step(e2e_world_t* world, const e2e_control_t* con
  * changed what was applied; either may be NULL. */
 E2E_API e2e_status_t e2e_world_step_expert(e2e_world_t* world, e2e_control_t* expert_label_out,
                                            int32_t* noisy_out);
+/* The expert as a labeller (DAgger): its clean command for the state the car is in now, whoever
+ * drove it there, without stepping (label_out), and what it would apply there with its noise
+ * (applied_out, noisy_out); any may be NULL. The expert is asked once per step whoever drives, so
+ * the label for a state is the same after e2e_world_step as after e2e_world_step_expert, and
+ * asking twice in one step gives the same answer. E2E_ERR_BAD_STATE before a reset or once the
+ * episode is over (off route, stuck, ...): there the expert cannot say how to rejoin the route. */
+E2E_API e2e_status_t e2e_world_expert_label(e2e_world_t* world, e2e_control_t* label_out,
+                                            e2e_control_t* applied_out, int32_t* noisy_out);
 
 /* Light state ahead, as in measurements and observations. */
 typedef enum e2e_light_state {
