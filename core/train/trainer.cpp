@@ -265,7 +265,12 @@ void Run::restore_committed() {
                                ec.message());
   }
   write_file_atomic(layout_.history(), history_csv(state_.outputs, history_));
-  if (done == 0) return;
+  // Before its first committed epoch a run starts again from where it began: a warm start's
+  // weights too (a resume that skipped them trained from fresh weights).
+  if (done == 0) {
+    if (resumed_ && !c_.init_from.empty()) warm_start(*model_, c_.init_from, c_.init_all);
+    return;
+  }
   const std::string last = read_file(layout_.epoch_checkpoint(done));
   write_file_atomic(layout_.last(), last);
   write_file_atomic(layout_.best(), state_.best_epoch == done

@@ -343,6 +343,33 @@ TEST(Trainer, AFineTuneTakesEveryWeightOfTheCheckpoint) {
   EXPECT_THROW(train_model(again), Error);
 }
 
+// A fine-tune cancelled before its first epoch was committed starts again from the checkpoint's
+// weights when resumed (it started from fresh ones), so it ends as an uninterrupted one.
+TEST(Trainer, AWarmStartCancelledInItsFirstEpochResumesFromTheCheckpoint) {
+  const std::string base = fresh_dir("base"), whole = fresh_dir("whole"), cut = fresh_dir("cut");
+  TrainConfig c = tiny_config(base);
+  c.epochs = 1;
+  train_model(c);
+  TrainConfig f = tiny_config(whole);
+  f.epochs = 2;
+  f.seed = 9;
+  f.init_from = base + "/best.e2e";
+  f.init_all = true;
+  train_model(f);
+  TrainConfig k = f;
+  k.out_dir = cut;
+  try {
+    train_model(k, [](const Progress& p) { return !(p.stage == "train" && p.done == 2); });
+    FAIL() << "not cancelled";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "cancelled");
+  }
+  EXPECT_EQ(train_json(cut).at("epochs_done", cut).as_int(cut), 0);
+  k.resume = true;
+  train_model(k);
+  expect_same_runs(whole, cut, 2);
+}
+
 TEST(Trainer, SharedFramesTrainTheSequenceModel) {
   const std::string run = fresh_dir("run");
   TrainConfig c = tiny_config(run, kSetLstm);
