@@ -138,3 +138,15 @@ def test_aggregate_is_whole_or_absent(tmp_path):
     assert aggregate([('base', str(src))], str(tmp_path / 'agg')) == 2
     assert sorted(os.listdir(tmp_path / 'agg')) == ['base_ep00000', 'base_ep00001']
     assert not [n for n in os.listdir(tmp_path) if '.tmp.' in n]
+
+
+def test_the_schedule_example_runs(tmp_path):
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, 'python'))
+    r = subprocess.run([sys.executable, os.path.join(ROOT, 'examples', 'python',
+                                                     'dagger_schedule.py'), str(tmp_path)],
+                       env=env, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-2000:]
+    lines = r.stdout.strip().splitlines()
+    assert lines[0].startswith('round 0: beta -, 80 observations')
+    assert lines[1].startswith('round 1: beta 0.6, 120 observations')
+    assert lines[2].startswith('round 2: beta 0.3') and '160 observations' in lines[2]
