@@ -61,6 +61,15 @@ def test_stats_size_query_then_short_buffer(tmp_path):
     assert needed.value > 100
     small = C.create_string_buffer(10)
     assert lib.e2e_data_stats(rec.encode(), None, small, 10, C.byref(needed)) == -4
+    # The wrapper runs a job once: a short first buffer reads the text from e2e_last_result.
+    from e2edrive.data import _json_out
+    calls = []
+
+    def stats(*args):
+        calls.append(1)
+        return lib.e2e_data_stats(*args)
+    whole = _json_out(stats, rec.encode(), None, first_cap=10)
+    assert len(calls) == 1 and whole['observations'] == 6
 
     set_dir = str(tmp_path / 'set')
     prepare(rec, set_dir, sequence_length=1, train_share=1.0, small_steer_keep=1.0,

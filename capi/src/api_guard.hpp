@@ -77,6 +77,11 @@ void fill_defaults(Params* out, std::size_t size, const Params& defaults) {
 // size including the terminating NUL; a NULL or short buffer is E2E_ERR_BUFFER_TOO_SMALL unless
 // buf is NULL (a pure query, which succeeds).
 void copy_string_out(const std::string& s, char* buf, size_t cap, size_t* needed);
+// The same for the text result of a job (prepare, statistics): the text is also kept as this
+// thread's last result (e2e_last_result), so that a caller whose buffer was short reads it there
+// instead of running the job again.
+void copy_job_result_out(const std::string& s, char* buf, size_t cap, size_t* needed);
+const std::string& last_result();
 
 // Writes a result struct into the caller's, which may be an older, shorter version of it (fields
 // are only ever appended): only the caller's struct_size bytes are written.

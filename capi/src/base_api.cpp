@@ -7,7 +7,8 @@
 namespace e2e::capi {
 namespace {
 thread_local std::string g_last_error;
-}
+thread_local std::string g_last_result;  // the last job's text result (copy_job_result_out)
+}  // namespace
 
 void set_last_error(const std::string& message) {
   g_last_error = message;
@@ -53,6 +54,15 @@ void copy_string_out(const std::string& s, char* buf, size_t cap, size_t* needed
     fail(ErrorCode::kBufferTooSmall,
          "buffer of " + std::to_string(cap) + " bytes, need " + std::to_string(s.size() + 1));
   std::memcpy(buf, s.c_str(), s.size() + 1);
+}
+
+void copy_job_result_out(const std::string& s, char* buf, size_t cap, size_t* needed) {
+  g_last_result = s;
+  copy_string_out(s, buf, cap, needed);
+}
+
+const std::string& last_result() {
+  return g_last_result;
 }
 
 ProgressFn progress_bridge(e2e_progress_fn fn, void* user) {
@@ -101,6 +111,12 @@ E2E_API const char* e2e_status_string(e2e_status_t status) {
 
 E2E_API const char* e2e_last_error(void) {
   return e2e::capi::last_error_cstr();
+}
+
+E2E_API e2e_status_t e2e_last_result(char* buf, size_t cap, size_t* needed) {
+  return e2e::capi::api_call("e2e_last_result", [&] {
+    e2e::capi::copy_string_out(e2e::capi::last_result(), buf, cap, needed);
+  });
 }
 
 #define E2E_STR2(x) #x

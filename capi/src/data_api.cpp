@@ -15,7 +15,7 @@
 using e2e::ErrorCode;
 using e2e::fail;
 using e2e::capi::api_call;
-using e2e::capi::copy_string_out;
+using e2e::capi::copy_job_result_out;
 using e2e::capi::require_arg;
 using e2e::capi::require_params;
 using e2e::capi::write_sized;
@@ -194,7 +194,7 @@ E2E_API e2e_status_t e2e_data_stats(const char* recording_dir, const e2e_data_re
     const auto episodes = e2e::data::load_recording(recording_dir, o, bad);
     e2e::data::RecordingStats stats = e2e::data::recording_stats(episodes, p.steer_bins);
     stats.bad = bad;
-    copy_string_out(e2e::data::stats_json(stats), json, cap, needed);
+    copy_job_result_out(e2e::data::stats_json(stats), json, cap, needed);
   });
 }
 
@@ -231,7 +231,7 @@ E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepar
     o.per_camera_balance = p.per_camera_balance != 0;
     o.start_windows = p.start_windows != 0;
     const e2e::data::PrepareResult r = e2e::data::prepare_training_set(recording_dir, o);
-    copy_string_out(e2e::data::prepare_result_json(r), json, cap, needed);
+    copy_job_result_out(e2e::data::prepare_result_json(r), json, cap, needed);
   });
 }
 

@@ -360,10 +360,11 @@ def dagger(init, out='dagger', data=None, jobs=0, threads=0, log=None, make_bar=
     for r in range(config['rounds'] + 1):
         for d in loops:
             entries[d.kind].append(d.round(r))
-    report = report_dict(config, entries)
-    write_text_atomic(os.path.join(out, 'report.json'), json.dumps(report, indent=1))
-    write_text_atomic(os.path.join(out, 'report.md'), report_markdown(report))
-    plot_rounds(report, os.path.join(out, 'completion.png'))
+        # After every round, so that a long run's report is current when it stops.
+        report = report_dict(config, entries)
+        write_text_atomic(os.path.join(out, 'report.json'), json.dumps(report, indent=1))
+        write_text_atomic(os.path.join(out, 'report.md'), report_markdown(report))
+        plot_rounds(report, os.path.join(out, 'completion.png'))
     return report
 
 
@@ -390,8 +391,9 @@ def report_dict(config, entries):
 def report_markdown(report):
     c = report['config']
     names = {'cnn': 'CNN', 'cnn_lstm': 'CNN-LSTM'}
-    lines = ['# DAgger: %d round(s) in %s, evaluated in the unseen %s' % (
-                 c['rounds'], c['town'], c['test_town']), '',
+    done = len(report['rounds']) - 1
+    lines = ['# DAgger: %d of %d round(s) in %s, evaluated in the unseen %s' % (
+                 done, c['rounds'], c['town'], c['test_town']), '',
              'Each round the model drives %s (the expert taking over each step with probability '
              'beta), %d frames are recorded and labelled by the expert, aggregated with all '
              'earlier data, prepared as the training set was, and the model is fine-tuned for '

@@ -61,14 +61,15 @@ class _Cancellable:
             raise KeyboardInterrupt
 
 
-def _json_out(fn, *args):
-    """Calls fn(*args, buf, cap, needed) with the size-query convention and parses the JSON."""
+def _json_out(fn, *args, first_cap=1 << 16):
+    """Calls the job fn(*args, buf, cap, needed) once and parses its JSON: when the buffer was
+    short the job's text is read from e2e_last_result (the job is not run again)."""
     needed = C.c_size_t()
-    buf = C.create_string_buffer(1 << 16)
+    buf = C.create_string_buffer(first_cap)
     status = fn(*args, buf, len(buf), C.byref(needed))
-    if status == -4:  # E2E_ERR_BUFFER_TOO_SMALL
+    if status == -4:  # E2E_ERR_BUFFER_TOO_SMALL: the job ran, its text is the last result
         buf = C.create_string_buffer(needed.value)
-        status = fn(*args, buf, len(buf), C.byref(needed))
+        status = load().e2e_last_result(buf, len(buf), C.byref(needed))
     check(status)
     return json.loads(buf.value.decode())
 

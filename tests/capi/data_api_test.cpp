@@ -169,3 +169,40 @@ TEST(DataApi, SkipBadCountsAnImageGoneAfterPrepareWhereWithoutItTheFileIsNamed) 
 }
 
 }  // namespace
+
+// A job's text into a short buffer: BUFFER_TOO_SMALL with the size, nothing written, and the text
+// kept as the thread's last result, so the caller reads it without running the job again.
+TEST(DataApi, AShortBufferLeavesTheJobsTextInTheLastResult) {
+  const Prepared& p = prepared();
+  std::vector<char> full(1 << 16);
+  size_t needed = 0;
+  ASSERT_EQ(e2e_data_stats(p.rec.c_str(), nullptr, full.data(), full.size(), &needed), E2E_OK)
+      << e2e_last_error();
+  const std::string whole(full.data());
+  ASSERT_EQ(needed, whole.size() + 1);
+  char small[8] = "keep";
+  ASSERT_EQ(e2e_data_stats(p.rec.c_str(), nullptr, small, sizeof small, &needed),
+            E2E_ERR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(needed, whole.size() + 1);
+  EXPECT_STREQ(small, "keep");
+  std::vector<char> later(needed);
+  size_t again = 0;
+  ASSERT_EQ(e2e_last_result(later.data(), later.size(), &again), E2E_OK) << e2e_last_error();
+  EXPECT_EQ(std::string(later.data()), whole);
+  EXPECT_EQ(again, needed);
+  // A pure query of the last result, and a short buffer for it.
+  EXPECT_EQ(e2e_last_result(nullptr, 0, &again), E2E_OK);
+  EXPECT_EQ(again, needed);
+  EXPECT_EQ(e2e_last_result(small, sizeof small, &again), E2E_ERR_BUFFER_TOO_SMALL);
+  // prepare: a short buffer still makes the set once; its summary is the last result.
+  e2e_prepare_params_t pp;
+  ASSERT_EQ(e2e_prepare_default_params(&pp), E2E_OK);
+  const std::string set = p.set + "_short";
+  pp.out = set.c_str();
+  ASSERT_EQ(e2e_prepare_run(p.rec.c_str(), &pp, small, sizeof small, &needed),
+            E2E_ERR_BUFFER_TOO_SMALL);
+  EXPECT_TRUE(fs::exists(set + "/set.json"));
+  std::vector<char> summary(needed);
+  ASSERT_EQ(e2e_last_result(summary.data(), summary.size(), &again), E2E_OK);
+  EXPECT_NE(std::string(summary.data()).find("\"train_samples\""), std::string::npos);
+}

@@ -75,7 +75,8 @@ E2E_API e2e_status_t e2e_data_read_default_params(e2e_data_read_params_t* params
 E2E_API e2e_status_t e2e_data_read_default_params_sized(e2e_data_read_params_t* params, size_t size);
 #define e2e_data_read_default_params(params) e2e_data_read_default_params_sized((params), sizeof(*(params)))
 /* Statistics of a recording as JSON (see docs/DATA.md) into a caller buffer with the size query
- * convention (json NULL: *needed gets the size). Bad data: E2E_ERR_IO / E2E_ERR_FORMAT naming the
+ * convention (json NULL: *needed gets the size; short: E2E_ERR_BUFFER_TOO_SMALL, the JSON then in
+ * e2e_last_result). Bad data: E2E_ERR_IO / E2E_ERR_FORMAT naming the
  * file and line, or counted under "skipped" with skip_bad. */
 E2E_API e2e_status_t e2e_data_stats(const char* recording_dir, const e2e_data_read_params_t* params,
                                     char* json, size_t cap, size_t* needed);
@@ -109,7 +110,8 @@ E2E_API e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params);
 E2E_API e2e_status_t e2e_prepare_default_params_sized(e2e_prepare_params_t* params, size_t size);
 #define e2e_prepare_default_params(params) e2e_prepare_default_params_sized((params), sizeof(*(params)))
 /* Makes the training set; its summary {"train_samples", "val_samples", "train_sequences",
- * "val_sequences", ...} as JSON into json (size query convention), also in SET/set.json. */
+ * "val_sequences", ...} as JSON into json (size query convention; a short buffer leaves it in
+ * e2e_last_result: the set is made once), also in SET/set.json. */
 E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepare_params_t* params,
                                      char* json, size_t cap, size_t* needed);
 
