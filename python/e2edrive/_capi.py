@@ -38,7 +38,7 @@ def declare(lib):
     _fn(lib, 'e2e_status_string', C.c_char_p, C.c_int)  # const char* e2e_status_string(e2e_status_t);
     _fn(lib, 'e2e_last_error', C.c_char_p)              # const char* e2e_last_error(void);
     # e2e_status_t e2e_last_result(char* buf, size_t cap, size_t* needed);
-    _fn(lib, 'e2e_last_result', c_status, C.c_char_p, C.c_size_t, P(C.c_size_t))
+    _fn(lib, 'e2e_last_result', c_status, C.c_char_p, C.c_size_t, C.POINTER(C.c_size_t))
     _fn(lib, 'e2e_version_string', C.c_char_p)          # const char* e2e_version_string(void);
     _fn(lib, 'e2e_nn_isa_name', C.c_char_p)             # const char* e2e_nn_isa_name(void);
     _fn(lib, 'e2e_abi_version', C.c_uint32)             # uint32_t e2e_abi_version(void);
