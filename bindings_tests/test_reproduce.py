@@ -133,3 +133,32 @@ def test_demo_is_the_tiny_reproduction(uninterrupted):
     assert r.returncode == 0, r.stderr[-3000:]
     assert (out / 'report.md').read_text() in r.stdout
     assert 'Failures per run (paper Table 4)' in r.stdout
+
+
+def test_extra_training_towns_are_recorded_and_linked_into_one_recording(tmp_path):
+    """The multitown scale's training data: each town recorded on its own, one training recording
+    of links to all their episodes, prepared like any other."""
+    from e2edrive.reproduce import _Stages, make_config
+    config = make_config('tiny', train_observations=40, test_observations=20, episode_frames=20,
+                         extra_train_towns=['gen:1'], extra_observations=40)
+    stages = _Stages(str(tmp_path), config, 2, 2, lambda line: None, None)
+    result = stages.collect()
+    assert result['train'] == {'town': 'town1 + gen:1', 'observations': 80, 'episodes': 4}
+    rec = tmp_path / 'data' / 'train_recording'
+    assert sorted(os.listdir(rec)) == ['gen_1_ep00000', 'gen_1_ep00001', 'town1_ep00000',
+                                       'town1_ep00001']
+    towns = {json.loads((rec / n / 'meta.json').read_text())['town'] for n in os.listdir(rec)}
+    assert towns == {'town1', 'gen:1'}
+    sets = stages.prepare()
+    assert sets['train']['train_samples'] > 0
+    with pytest.raises(ValueError, match='extra_observations'):
+        make_config('tiny', extra_train_towns=['gen:1'])
+    # Runs committed before these settings resume as they were.
+    from e2edrive.reproduce import _check_out
+    old = make_config('medium')
+    out = tmp_path / 'old'
+    out.mkdir()
+    legacy = {k: v for k, v in old.items()
+              if k not in ('extra_train_towns', 'extra_observations', 'large_steer')}
+    (out / 'reproduce.json').write_text(json.dumps({'config': legacy}))
+    _check_out(str(out), old)

@@ -43,6 +43,17 @@ SCALES = {
     'medium': dict(train_observations=30000, test_observations=4000, cnn_epochs=5,
                    lstm_epochs=2, runs=10, time_limit_s=0.0, train_vehicles=20,
                    test_vehicles=15, frame_stride=2, lstm_init_from_cnn=True),
+    # multitown (results/multitown): medium's recording settings with the training driving spread
+    # over town1 (30,000 observations) and five generated towns (6,000 each), left turns upsampled
+    # too (large_steer 0.3), 3 CNN epochs and the CNN-LSTM warm-started for 2 on shared frames.
+    # The generated towns give junctions whose pictures differ while the commands mean the same:
+    # the CNN so trained followed the unseen town's commands where town1's data alone did not.
+    'multitown': dict(train_observations=30000, test_observations=4000, cnn_epochs=3,
+                      lstm_epochs=2, runs=10, time_limit_s=0.0, train_vehicles=20,
+                      test_vehicles=15, frame_stride=2, lstm_init_from_cnn=True,
+                      shared_frames=True, large_steer=0.3,
+                      extra_train_towns=['gen:1', 'gen:2', 'gen:3', 'gen:4', 'gen:5'],
+                      extra_observations=6000),
     'paper': dict(train_observations=117889, test_observations=23173, cnn_epochs=100,
                   lstm_epochs=100, runs=10, time_limit_s=0.0, train_vehicles=20,
                   test_vehicles=15),
@@ -53,7 +64,10 @@ COMMON = dict(weathers=list(PAPER_WEATHERS), noise=0.2, recovery=0.2, episode_fr
               frame_stride=1, lstm_init_from_cnn=False,
               # Every scale so far was trained on plain windows (and committed so): a resumed run
               # must train as it began.
-              shared_frames=False)
+              shared_frames=False,
+              # More training towns beside town_train (recorded with extra_observations each and
+              # linked into one training recording), and prepare's large-steer threshold.
+              extra_train_towns=[], extra_observations=0, large_steer=0.4)
 MODELS = ('cnn', 'cnn_lstm')
 AGENTS = ('autopilot',) + MODELS
 ROW_NAMES = {'autopilot': 'Autopilot (ours)', 'cnn': 'CNN (ours)', 'cnn_lstm': 'CNN-LSTM (ours)'}
@@ -76,6 +90,10 @@ def make_config(scale='tiny', town_train='town1', town_test='town2', seed=0, **o
             config[key] = value
     config.update(scale=scale, town_train=str(town_train), town_test=str(town_test),
                   seed=int(seed))
+    config['extra_train_towns'] = [str(t) for t in config['extra_train_towns']]
+    if config['extra_train_towns'] and int(config['extra_observations']) < 1:
+        raise ValueError('extra_observations must be at least 1 with extra training towns, got %r'
+                         % config['extra_observations'])
     for key in ('train_observations', 'test_observations', 'cnn_epochs', 'lstm_epochs', 'runs',
                 'episode_frames'):
         if int(config[key]) < 1:
@@ -90,7 +108,8 @@ def _identity(config):
 
 # Settings added after runs were committed, with the value those runs had: a reproduce.json
 # without one of them means that value.
-_ADDED_SETTINGS = {'shared_frames': False}
+_ADDED_SETTINGS = {'shared_frames': False, 'extra_train_towns': [], 'extra_observations': 0,
+                   'large_steer': 0.4}
 
 
 def _check_out(out, config):
@@ -142,21 +161,45 @@ class _Stages:
         times[label] = round(times.get(label, 0.0) + seconds, 1)
         write_text_atomic(path, json.dumps(times, indent=1))
 
+    def _collect(self, label, out, town, observations, vehicles, seed):
+        c = self.config
+        return self._run(label, collect, out=out, town=town, observations=observations,
+                         weathers=c['weathers'], vehicles=vehicles, noise=c['noise'],
+                         recovery=c['recovery'], seed=seed, jobs=self.jobs,
+                         episode_frames=c['episode_frames'], frame_stride=c['frame_stride'])
+
     def collect(self):
         c = self.config
         result = {}
-        for name, town, observations, vehicles, seed in (
-                ('train', c['town_train'], c['train_observations'], (0, c['train_vehicles']),
-                 c['seed']),
-                ('test', c['town_test'], c['test_observations'], (c['test_vehicles'],),
-                 c['seed'] + 1)):
-            r = self._run('collect %s set in %s' % (name, town), collect,
-                          out=self.path('data', '%s_recording' % name), town=town,
-                          observations=observations, weathers=c['weathers'], vehicles=vehicles,
-                          noise=c['noise'], recovery=c['recovery'], seed=seed, jobs=self.jobs,
-                          episode_frames=c['episode_frames'], frame_stride=c['frame_stride'])
-            result[name] = {'town': town, 'observations': r['observations'],
-                            'episodes': r['episodes']}
+        extra = list(c['extra_train_towns'])
+        if not extra:
+            r = self._collect('collect train set in %s' % c['town_train'],
+                              self.path('data', 'train_recording'), c['town_train'],
+                              c['train_observations'], (0, c['train_vehicles']), c['seed'])
+            result['train'] = {'town': c['town_train'], 'observations': r['observations'],
+                               'episodes': r['episodes']}
+        else:
+            # Each town on its own, then one training recording of links to all their episodes.
+            from .dagger import aggregate
+            towns = [c['town_train']] + extra
+            parts, observations, episodes = [], 0, 0
+            for k, town in enumerate(towns):
+                folder = 'train_recording_%s' % town.replace(':', '_').replace('/', '_')
+                r = self._collect('collect train set in %s' % town, self.path('data', folder),
+                                  town, c['train_observations'] if k == 0 else
+                                  c['extra_observations'], (0, c['train_vehicles']),
+                                  c['seed'] + (10 + k if k else 0))
+                parts.append((folder[len('train_recording_'):], self.path('data', folder)))
+                observations += r['observations']
+                episodes += r['episodes']
+            aggregate(parts, self.path('data', 'train_recording'))
+            result['train'] = {'town': ' + '.join(towns), 'observations': observations,
+                               'episodes': episodes}
+        r = self._collect('collect test set in %s' % c['town_test'],
+                          self.path('data', 'test_recording'), c['town_test'],
+                          c['test_observations'], (c['test_vehicles'],), c['seed'] + 1)
+        result['test'] = {'town': c['town_test'], 'observations': r['observations'],
+                          'episodes': r['episodes']}
         return result
 
     def prepare(self):
@@ -165,7 +208,8 @@ class _Stages:
         # no balancing (noisy frames stay out: their labels are not what the expert did there).
         test_options = dict(augment=False, small_steer_keep=1.0, large_steer_copies=0,
                             balance_hlc=False, stationary_keep=1.0)
-        for name, options in (('train', {}), ('test', test_options)):
+        train_options = dict(large_steer=self.config['large_steer'])
+        for name, options in (('train', train_options), ('test', test_options)):
             out = self.path('data', '%s_set' % name)
             set_json = os.path.join(out, 'set.json')
             if os.path.exists(set_json):  # prepare writes set.json last: the set is whole
@@ -302,7 +346,8 @@ def report_markdown(report):
     c = report['config']
     route = report['autopilot']['runs'][0]['route_length_m']
     ours = {ROW_NAMES[a]: report[a] for a in ('cnn', 'cnn_lstm', 'autopilot')}
-    datasets = {'Training (ours, %s)' % c['town_train']: report['datasets']['train']['observations'],
+    datasets = {'Training (ours, %s)' % report['datasets']['train']['town']:
+                report['datasets']['train']['observations'],
                 'Testing (ours, %s)' % c['town_test']: report['datasets']['test']['observations']}
     losses = {ROW_NAMES[m]: (report['training'][m]['best_val_loss'], report['test_loss'][m]['loss'])
               for m in MODELS}
@@ -310,7 +355,7 @@ def report_markdown(report):
         '# e2edrive reproduction (scale %s)' % report['scale'], '',
         'Trained in %s, tested in the unseen %s on its default route (%.0f m) with %d vehicles, '
         '%d run(s) per agent cycling %s%s. Command: `./e2e reproduce --scale %s` (settings in '
-        'report.json).' % (c['town_train'], c['town_test'], route, c['test_vehicles'], c['runs'],
+        'report.json).' % (report['datasets']['train']['town'], c['town_test'], route, c['test_vehicles'], c['runs'],
                            ', '.join(c['weathers']),
                            ', each cut at %g s' % c['time_limit_s'] if c['time_limit_s'] else '',
                            report['scale']), '',

@@ -22,7 +22,16 @@ OVERRIDES = (
     ('--episode-frames', 'episode_frames', int, 'recorded frames per episode at most'),
     ('--runs', 'runs', int, 'evaluation runs per agent'),
     ('--time-limit', 'time_limit_s', float, 'seconds per evaluation run (0: automatic)'),
+    ('--extra-observations', 'extra_observations', int,
+     'observations recorded in each extra training town'),
 )
+
+
+def town_list(text):
+    towns = [t for t in text.split(',') if t]
+    if not towns:
+        raise ValueError('no town')
+    return towns
 
 
 def register(sub):
@@ -38,6 +47,9 @@ def register(sub):
     p.add_argument('--json', action='store_true', help='print report.json instead of the tables')
     for option, key, kind, text in OVERRIDES:
         p.add_argument(option, dest=key, type=kind, default=None, help=text)
+    p.add_argument('--extra-towns', dest='extra_train_towns', type=town_list, default=None,
+                   metavar='T1,T2,...', help='more training towns beside --town-train (e.g. '
+                   'gen:1,gen:2; the multitown scale has gen:1 to gen:5)')
     p.set_defaults(func=run)
 
 
@@ -54,11 +66,12 @@ def run_reproduction(args, scale):
         if value is not None and value < least:
             raise UsageError('%s must be at least %d, got %s' % (option, least, value))
         overrides[key] = value
+    overrides['extra_train_towns'] = getattr(args, 'extra_train_towns', None)
     try:
         report = reproduce(scale=scale, out=args.out, town_train=args.town_train,
                            town_test=args.town_test, seed=args.seed, jobs=args.jobs,
                            threads=args.threads, log=log, make_bar=ProgressBar, **overrides)
-    except ConfigMismatch as e:
+    except (ConfigMismatch, ValueError) as e:
         raise UsageError(str(e))
     if getattr(args, 'json', False):
         print(json.dumps(report))
