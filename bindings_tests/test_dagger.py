@@ -13,22 +13,9 @@ from e2edrive.dagger import DaggerError, aggregate, dagger
 from e2edrive.data import collect, prepare
 from e2edrive.errors import E2EError
 from e2edrive.train import train
+from test_train import TINY_SPEC  # the tiny model of the training tests
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), '..'))
-TINY_SPEC = """model tiny
-image 180x300x3
-input measurements 3
-input hlc 4
-crop top=70
-normalise
-conv 4 5x5 stride=4 relu
-conv 8 3x3 stride=3 relu
-flatten
-concat measurements hlc
-dense 16 relu
-dense 3
-output steer throttle brake
-"""
 MICRO = dict(rounds=1, observations=40, episode_frames=20, epochs=1, max_batches=3, runs=1,
              time_limit_s=3.0, vehicles=[0], weathers=['ClearNoon'], jobs=2, threads=2)
 

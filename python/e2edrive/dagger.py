@@ -27,7 +27,7 @@ import json
 import os
 import time
 
-from .atomic import write_text_atomic
+from .atomic import save_figure_atomic, write_text_atomic
 from .data import PAPER_WEATHERS, collect, prepare
 from .evaluate import evaluate
 
@@ -449,12 +449,4 @@ def plot_rounds(report, path):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    tmp = '%s.tmp.%d.png' % (path, os.getpid())
-    try:
-        fig.savefig(tmp, dpi=80)
-        os.replace(tmp, path)
-    finally:
-        plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-    return path
+    return save_figure_atomic(fig, path)

@@ -15,6 +15,7 @@ import types
 
 from . import _capi
 from ._lib import load
+from .atomic import save_figure_atomic
 from .data import _Cancellable, _struct
 from .errors import check
 
@@ -85,15 +86,7 @@ def plot_history(run_dir, path=None):
         ax.grid(True, alpha=0.3)
     axes[0][0].legend(fontsize=8)
     fig.tight_layout()
-    tmp = '%s.tmp.%d.png' % (path, os.getpid())
-    try:
-        fig.savefig(tmp, dpi=80)
-        os.replace(tmp, path)
-    finally:
-        plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-    return path
+    return save_figure_atomic(fig, path)
 
 
 def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
