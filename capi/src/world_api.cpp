@@ -219,7 +219,13 @@ E2E_API e2e_status_t e2e_world_events(const e2e_world_t* world, size_t first,
       if (n_out == nullptr) fail(ErrorCode::kInvalidArg, "both buf and n_out are NULL");
       return;
     }
-    for (size_t i = 0; i < std::min(n, cap); ++i) {
+    // The ABI's one rule (e2e_base.h): a short buffer gets nothing.
+    if (cap < n) {
+      fail(ErrorCode::kBufferTooSmall, "buf holds " + std::to_string(cap) + " events, there are " +
+                                           std::to_string(n) + " from index " +
+                                           std::to_string(first));
+    }
+    for (size_t i = 0; i < n; ++i) {
       const e2e::world::InfractionEvent& e = events[first + i];
       e2e_infraction_event_t v{};
       v.kind = static_cast<int32_t>(e.kind);
@@ -235,11 +241,6 @@ E2E_API e2e_status_t e2e_world_events(const e2e_world_t* world, size_t first,
       v.mark_type = static_cast<int32_t>(e.mark_type);
       v.lane = e.lane;
       buf[i] = v;
-    }
-    if (cap < n) {
-      fail(ErrorCode::kBufferTooSmall, "buf holds " + std::to_string(cap) + " events, there are " +
-                                           std::to_string(n) + " from index " +
-                                           std::to_string(first));
     }
   });
 }

@@ -231,6 +231,25 @@ TEST_F(WorldApi, SizeQueriesOfVehiclesLightsEventsAndPicture) {
   ASSERT_EQ(e2e_world_events(world_, 0, nullptr, 0, &n), E2E_OK);
   EXPECT_EQ(n, 0u);
   EXPECT_EQ(e2e_world_events(world_, 0, nullptr, 0, nullptr), E2E_ERR_INVALID_ARG);
+  // Driven off the road there are events; a short buffer gets none of them (the ABI's one rule).
+  e2e_control_t hard_right{};
+  hard_right.steer = 1.0;
+  hard_right.throttle = 1.0;
+  for (int t = 0; t < 400 && n < 2; ++t) {
+    e2e_world_status_t st;
+    st.struct_size = sizeof st;
+    ASSERT_EQ(e2e_world_get_status(world_, &st), E2E_OK);
+    if (st.done) break;
+    ASSERT_EQ(e2e_world_step(world_, &hard_right), E2E_OK) << e2e_last_error();
+    ASSERT_EQ(e2e_world_events(world_, 0, nullptr, 0, &n), E2E_OK);
+  }
+  ASSERT_GE(n, 2u);
+  std::vector<e2e_infraction_event_t> events(n);
+  events[0].kind = -7;
+  EXPECT_EQ(e2e_world_events(world_, 0, events.data(), n - 1, &n), E2E_ERR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(events[0].kind, -7);
+  ASSERT_EQ(e2e_world_events(world_, 0, events.data(), n, &n), E2E_OK);
+  EXPECT_NE(events[0].kind, -7);
 
   size_t bytes = 0;
   int32_t w = 0, h = 0;

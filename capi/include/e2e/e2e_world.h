@@ -245,7 +245,8 @@ typedef struct e2e_infraction_event {
 } e2e_infraction_event_t;
 
 /* Events from index `first` on, in order; *n_out gets how many there are from `first` (size query:
- * buf NULL); a short buffer gets the first cap of them and E2E_ERR_BUFFER_TOO_SMALL. */
+ * buf NULL); a short buffer is E2E_ERR_BUFFER_TOO_SMALL and gets nothing (before ABI 1.x: the
+ * first cap of them). */
 E2E_API e2e_status_t e2e_world_events(const e2e_world_t* world, size_t first,
                                       e2e_infraction_event_t* buf, size_t cap, size_t* n_out);
 
