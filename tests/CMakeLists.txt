@@ -18,7 +18,7 @@ function(e2e_test_layer layer)
   gtest_discover_tests(e2e_${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
 endfunction()
 
-e2e_test_layer(base e2e_base)
+e2e_test_layer(base e2e_base OpenMP::OpenMP_CXX)  # OpenMP: first_exception_test's region
 e2e_test_layer(map e2e_map)
 e2e_test_layer(nn e2e_nn)
 e2e_test_layer(world e2e_world)

@@ -12,6 +12,7 @@
 
 #include "core/agents/model_inputs.hpp"
 #include "core/base/error.hpp"
+#include "core/base/first_exception.hpp"
 #include "core/data/augmentation.hpp"
 #include "core/data/pixel_cache.hpp"
 #include "core/data/recording_layout.hpp"
@@ -302,13 +303,17 @@ void BatchReader::fill_shared(Batch& batch, const std::vector<std::size_t>& chos
   std::vector<std::string> errors(f);
   std::vector<char> missing(f, 0);
   const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+  FirstException thrown;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t k = 0; k < f; ++k) {
-    const Frame& fr = frames[k];
-    errors[k] =
-        read_step(*fr.ep, *fr.row, fr.camera, fr.augment, fr.seed, batch.images.data() + k * bytes,
-                  batch.measurements.data() + k * kMeasurementsPerStep, batch.hlc[k], missing[k]);
+    thrown.run([&] {
+      const Frame& fr = frames[k];
+      errors[k] = read_step(
+          *fr.ep, *fr.row, fr.camera, fr.augment, fr.seed, batch.images.data() + k * bytes,
+          batch.measurements.data() + k * kMeasurementsPerStep, batch.hlc[k], missing[k]);
+    });
   }
+  thrown.rethrow();
   for (std::size_t k = 0; k < f; ++k)
     if (!errors[k].empty()) fail(missing[k] ? ErrorCode::kIo : ErrorCode::kFormat, errors[k]);
 }
@@ -327,15 +332,19 @@ void BatchReader::fill(Batch& batch, const std::vector<std::size_t>& chosen) {
   std::vector<std::string> errors(n * steps);
   std::vector<char> missing(n * steps, 0);  // not vector<bool>: threads write neighbours
   const int threads = options_.threads > 0 ? options_.threads : omp_get_max_threads();
+  FirstException thrown;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t k = 0; k < n * steps; ++k) {
-    const IndexItem& it = *items_[chosen[k / steps]];
-    const EpisodeRecord& ep = set_->episodes[static_cast<std::size_t>(it.episode)];
-    errors[k] =
-        read_step(ep, ep.rows[it.rows[k % steps]], it.camera, it.augment, it.augment_seed,
-                  batch.images.data() + k * bytes,
-                  batch.measurements.data() + k * kMeasurementsPerStep, batch.hlc[k], missing[k]);
+    thrown.run([&] {
+      const IndexItem& it = *items_[chosen[k / steps]];
+      const EpisodeRecord& ep = set_->episodes[static_cast<std::size_t>(it.episode)];
+      errors[k] =
+          read_step(ep, ep.rows[it.rows[k % steps]], it.camera, it.augment, it.augment_seed,
+                    batch.images.data() + k * bytes,
+                    batch.measurements.data() + k * kMeasurementsPerStep, batch.hlc[k], missing[k]);
+    });
   }
+  thrown.rethrow();
   if (!options_.skip_bad)
     for (std::size_t k = 0; k < n * steps; ++k)
       if (!errors[k].empty()) fail(missing[k] ? ErrorCode::kIo : ErrorCode::kFormat, errors[k]);

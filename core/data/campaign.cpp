@@ -100,9 +100,9 @@ class RoundRunner {
     std::map<int, std::int64_t> recorded;
     std::vector<std::thread> workers;
     const int n = std::min<int>(jobs_, static_cast<int>(plans.size()));
-    for (int w = 0; w < n; ++w) workers.emplace_back([&] { work(plans, recorded); });
-    const int total_episodes = episodes_before + static_cast<int>(plans.size());
-    {
+    try {
+      for (int w = 0; w < n; ++w) workers.emplace_back([&] { work(plans, recorded); });
+      const int total_episodes = episodes_before + static_cast<int>(plans.size());
       std::unique_lock lock(mutex_);
       while (finished_workers_ < n) {
         changed_.wait_for(lock, std::chrono::milliseconds(250));
@@ -111,6 +111,16 @@ class RoundRunner {
         report(done_before, fresh_before, episodes_done, total_episodes);
         lock.lock();
       }
+    } catch (...) {
+      // A thread that cannot start or a failing report: the started workers stop at their next
+      // frame and are joined before the error leaves (a joinable thread's destructor would end
+      // the process).
+      stop_ = true;
+      for (std::thread& t : workers)
+        if (t.joinable()) t.join();
+      finished_workers_ = 0;
+      frames_ = 0;
+      throw;
     }
     for (std::thread& t : workers) t.join();
     finished_workers_ = 0;

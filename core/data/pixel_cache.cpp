@@ -15,6 +15,7 @@
 
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
+#include "core/base/first_exception.hpp"
 #include "core/data/recording_layout.hpp"
 #include "core/nn/io/crc32.hpp"
 
@@ -156,29 +157,33 @@ void PixelCache::build(const TrainingSet& set, int threads, const ProgressFn& pr
     const int nt = threads > 0 ? threads : omp_get_max_threads();
     for (std::size_t at = 0; at < keys.size(); at += kChunk) {
       const std::size_t n = std::min(kChunk, keys.size() - at);
+      FirstException thrown;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::uint64_t k = keys[at + i];
-        const auto& ep = set.episodes[static_cast<std::size_t>(k >> 40)];
-        const auto camera = static_cast<std::size_t>((k >> 32) & 0xFF);
-        const LogRow& row = ep.rows[static_cast<std::size_t>(k & 0xFFFFFFFFull)];
-        const std::string img = ep.dir + "/" + image_file(row.frame, ep.meta.cameras[camera].name);
-        errors[i].clear();
-        try {
-          const cv::Mat bgr = cv::imread(img, cv::IMREAD_COLOR);
-          if (bgr.empty())
-            errors[i] = img + (std::filesystem::exists(img) ? ": cannot decode the PNG"
-                                                            : ": missing image");
-          else if (bgr.cols != set.width || bgr.rows != set.height || !bgr.isContinuous())
-            errors[i] = img + ": image is " + std::to_string(bgr.cols) + "x" +
-                        std::to_string(bgr.rows) + ", expected " + std::to_string(set.width) + "x" +
-                        std::to_string(set.height);
-          else
-            std::memcpy(chunk.data() + i * frame_bytes, bgr.data, frame_bytes);
-        } catch (const std::exception& e) {
-          errors[i] = img + ": " + e.what();
-        }
-      }
+      for (std::size_t i = 0; i < n; ++i)
+        thrown.run([&] {
+          const std::uint64_t k = keys[at + i];
+          const auto& ep = set.episodes[static_cast<std::size_t>(k >> 40)];
+          const auto camera = static_cast<std::size_t>((k >> 32) & 0xFF);
+          const LogRow& row = ep.rows[static_cast<std::size_t>(k & 0xFFFFFFFFull)];
+          const std::string img =
+              ep.dir + "/" + image_file(row.frame, ep.meta.cameras[camera].name);
+          errors[i].clear();
+          try {
+            const cv::Mat bgr = cv::imread(img, cv::IMREAD_COLOR);
+            if (bgr.empty())
+              errors[i] = img + (std::filesystem::exists(img) ? ": cannot decode the PNG"
+                                                              : ": missing image");
+            else if (bgr.cols != set.width || bgr.rows != set.height || !bgr.isContinuous())
+              errors[i] = img + ": image is " + std::to_string(bgr.cols) + "x" +
+                          std::to_string(bgr.rows) + ", expected " + std::to_string(set.width) +
+                          "x" + std::to_string(set.height);
+            else
+              std::memcpy(chunk.data() + i * frame_bytes, bgr.data, frame_bytes);
+          } catch (const std::exception& e) {
+            errors[i] = img + ": " + e.what();
+          }
+        });
+      thrown.rethrow();
       for (std::size_t i = 0; i < n; ++i)
         if (!errors[i].empty()) fail(ErrorCode::kIo, "pixel cache: " + errors[i]);
       write_all(fd, chunk.data(), n * frame_bytes, tmp);

@@ -1,5 +1,7 @@
 #include "core/data/png_write_queue.hpp"
 
+#include <exception>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -12,6 +14,7 @@ namespace e2e::data {
 struct PngWriteQueue::Group {
   std::size_t pending = 0;
   std::string first_error;
+  std::exception_ptr thrown;  // what a write threw beyond a file error (rethrown by wait)
 };
 
 PngWriteQueue::PngWriteQueue(int threads, int compression, std::size_t max_pending)
@@ -19,16 +22,26 @@ PngWriteQueue::PngWriteQueue(int threads, int compression, std::size_t max_pendi
   require(threads >= 1, "png writer: threads must be at least 1");
   require(compression >= 0 && compression <= 9, "png writer: compression must be 0..9");
   require(max_pending >= 1, "png writer: max_pending must be at least 1");
-  for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { run(); });
+  try {
+    for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { run(); });
+  } catch (...) {  // no thread to start: those started must be joined before the error leaves
+    stop_and_join();
+    throw;
+  }
 }
 
-PngWriteQueue::~PngWriteQueue() {
+void PngWriteQueue::stop_and_join() {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
   }
   has_job_.notify_all();
-  for (std::thread& t : threads_) t.join();
+  for (std::thread& t : threads_)
+    if (t.joinable()) t.join();
+}
+
+PngWriteQueue::~PngWriteQueue() {
+  stop_and_join();
 }
 
 std::shared_ptr<PngWriteQueue::Group> PngWriteQueue::new_group() {
@@ -55,6 +68,7 @@ void PngWriteQueue::wait(const std::shared_ptr<Group>& group) {
   std::unique_lock lock(mutex_);
   job_done_.wait(lock, [&] { return group->pending == 0; });
   if (!group->first_error.empty()) fail(ErrorCode::kIo, group->first_error);
+  if (group->thrown) std::rethrow_exception(group->thrown);
 }
 
 void PngWriteQueue::write(Job& job) {
@@ -99,7 +113,14 @@ void PngWriteQueue::run() {
       jobs_.pop_front();
     }
     has_room_.notify_one();
-    write(job);
+    // Whatever the write throws (an allocation, OpenCV) becomes the group's error: escaping, it
+    // would end the process, and its job would never count as done.
+    try {
+      write(job);
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      if (!job.group->thrown) job.group->thrown = std::current_exception();
+    }
     {
       std::lock_guard lock(mutex_);
       --job.group->pending;

@@ -47,6 +47,7 @@ class PngWriteQueue {
   };
   void run();
   void write(Job& job);
+  void stop_and_join();
 
   int compression_;
   std::size_t max_pending_;

@@ -10,6 +10,7 @@
 
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
+#include "core/base/first_exception.hpp"
 #include "core/data/recording_layout.hpp"
 
 namespace e2e::data {
@@ -66,18 +67,22 @@ void check_images(EpisodeRecord& ep, const RecordingOptions& options, BadDataRep
   const std::size_t n = ep.rows.size();
   std::vector<std::string> problem(n);
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  FirstException thrown;
 #pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
-    for (const render::CameraSpec& cam : ep.meta.cameras) {
-      const std::string path = ep.dir + "/" + image_file(ep.rows[i].frame, cam.name);
-      std::string why = check_png_file(path);
-      if (!why.empty()) {
-        problem[i] = why + " (frame " + std::to_string(ep.rows[i].frame) + ", " + ep.dir + "/" +
-                     std::string(kLogFile) + ":" + std::to_string(ep.lines[i]) + ")";
-        break;
+    thrown.run([&] {
+      for (const render::CameraSpec& cam : ep.meta.cameras) {
+        const std::string path = ep.dir + "/" + image_file(ep.rows[i].frame, cam.name);
+        std::string why = check_png_file(path);
+        if (!why.empty()) {
+          problem[i] = why + " (frame " + std::to_string(ep.rows[i].frame) + ", " + ep.dir + "/" +
+                       std::string(kLogFile) + ":" + std::to_string(ep.lines[i]) + ")";
+          break;
+        }
       }
-    }
+    });
   }
+  thrown.rethrow();
   std::size_t kept = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!problem[i].empty()) {
