@@ -116,6 +116,17 @@ def test_bad_input_is_named(start, tmp_path):
     assert r.returncode == 2 and 'missing.e2e' in r.stderr and r.stderr.count('\n') == 1
 
 
+def test_a_set_moved_with_its_recording_is_found_beside_it(start, tmp_path):
+    """As the engine does: the recording relative to the set first, then the absolute path."""
+    import shutil
+    from e2edrive.dagger import training_set_of
+    moved = tmp_path / 'moved'
+    shutil.copytree(start / 'rec', moved / 'rec', symlinks=True)
+    shutil.copytree(start / 'set', moved / 'set')
+    _, _, recording = training_set_of(str(start / 'run' / 'best.e2e'), data=str(moved / 'set'))
+    assert os.path.samefile(recording, moved / 'rec')
+
+
 def test_aggregate_is_whole_or_absent(tmp_path):
     src = tmp_path / 'rec'
     for name in ('ep00000', 'ep00001'):
@@ -124,6 +135,10 @@ def test_aggregate_is_whole_or_absent(tmp_path):
     (src / 'ep00002').mkdir()  # no meta.json: not an episode
     assert aggregate([('base', str(src))], str(tmp_path / 'agg')) == 2
     assert sorted(os.listdir(tmp_path / 'agg')) == ['base_ep00000', 'base_ep00001']
+    assert not [n for n in os.listdir(tmp_path) if '.tmp.' in n]
+    # What a killed run left is cleared before a new aggregate is built.
+    (tmp_path / 'agg2.tmp.123').mkdir()
+    assert aggregate([('base', str(src))], str(tmp_path / 'agg2')) == 2
     assert not [n for n in os.listdir(tmp_path) if '.tmp.' in n]
 
 

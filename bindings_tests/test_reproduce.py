@@ -145,8 +145,12 @@ def test_extra_training_towns_are_recorded_and_linked_into_one_recording(tmp_pat
     result = stages.collect()
     assert result['train'] == {'town': 'town1 + gen:1', 'observations': 80, 'episodes': 4}
     rec = tmp_path / 'data' / 'train_recording'
-    assert sorted(os.listdir(rec)) == ['gen_1_ep00000', 'gen_1_ep00001', 'town1_ep00000',
-                                       'town1_ep00001']
+    assert sorted(os.listdir(rec)) == ['0_town1_ep00000', '0_town1_ep00001', '1_gen_1_ep00000',
+                                       '1_gen_1_ep00001']
+    from e2edrive.reproduce import _folder_name
+    assert _folder_name('../shared/maps/Town01.xodr') == 'Town01'  # no leading dot: not hidden
+    with pytest.raises(ValueError, match='named twice'):
+        make_config('tiny', extra_train_towns=['gen:1', 'gen:1'], extra_observations=5)
     towns = {json.loads((rec / n / 'meta.json').read_text())['town'] for n in os.listdir(rec)}
     assert towns == {'town1', 'gen:1'}
     sets = stages.prepare()

@@ -82,6 +82,8 @@ void copy_string_out(const std::string& s, char* buf, size_t cap, size_t* needed
 // instead of running the job again.
 void copy_job_result_out(const std::string& s, char* buf, size_t cap, size_t* needed);
 const std::string& last_result();
+// At the start of a job that returns text: a failed job leaves no older text behind.
+void clear_last_result();
 
 // Writes a result struct into the caller's, which may be an older, shorter version of it (fields
 // are only ever appended): only the caller's struct_size bytes are written.

@@ -61,6 +61,10 @@ void copy_job_result_out(const std::string& s, char* buf, size_t cap, size_t* ne
   copy_string_out(s, buf, cap, needed);
 }
 
+void clear_last_result() {
+  g_last_result.clear();
+}
+
 const std::string& last_result() {
   return g_last_result;
 }

@@ -179,6 +179,7 @@ E2E_DEFINE_DEFAULT_PARAMS(e2e_data_read_default_params, e2e_data_read_params_t,
 E2E_API e2e_status_t e2e_data_stats(const char* recording_dir, const e2e_data_read_params_t* params,
                                     char* json, size_t cap, size_t* needed) {
   return api_call("e2e_data_stats", [&] {
+    e2e::capi::clear_last_result();
     require_arg(recording_dir, "recording_dir");
     e2e_data_read_params_t p = default_read_params();
     if (params != nullptr) {
@@ -204,6 +205,7 @@ E2E_DEFINE_DEFAULT_PARAMS(e2e_prepare_default_params, e2e_prepare_params_t,
 E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepare_params_t* params,
                                      char* json, size_t cap, size_t* needed) {
   return api_call("e2e_prepare_run", [&] {
+    e2e::capi::clear_last_result();
     require_arg(recording_dir, "recording_dir");
     require_params(params, "params");
     e2e_prepare_params_t p = default_prepare_params();

@@ -16,8 +16,8 @@ using e2e::capi::world_with_episode;
 
 namespace {
 
-// The size-query convention for arrays: *n_out gets the count; buf NULL only asks; a short buffer
-// is filled as far as it goes and reported.
+// The size-query convention for arrays (e2e_base.h): *n_out gets the count; buf NULL only asks; a
+// short buffer gets nothing (require_capacity before any write).
 bool wants_items(const void* buf, size_t* n_out, size_t n) {
   if (n_out) *n_out = n;
   if (buf == nullptr) {
@@ -47,7 +47,8 @@ E2E_API e2e_status_t e2e_world_vehicles(const e2e_world_t* world, e2e_vehicle_po
     w.world.snapshot(w.snapshot);
     const auto& vs = w.snapshot.vehicles;
     if (!wants_items(buf, n_out, vs.size())) return;
-    for (size_t i = 0; i < std::min(cap, vs.size()); ++i) {
+    require_capacity(cap, vs.size(), "vehicles");
+    for (size_t i = 0; i < vs.size(); ++i) {
       const e2e::world::VehicleSnapshot& v = vs[i];
       e2e_vehicle_pose_t p{};
       p.id = v.id;
@@ -66,7 +67,6 @@ E2E_API e2e_status_t e2e_world_vehicles(const e2e_world_t* world, e2e_vehicle_po
       p.b = v.color[2];
       buf[i] = p;
     }
-    require_capacity(cap, vs.size(), "vehicles");
   });
 }
 
@@ -77,14 +77,14 @@ E2E_API e2e_status_t e2e_world_lights(const e2e_world_t* world, e2e_light_t* buf
     const auto& lights = w.world.network().traffic_lights();
     const auto& states = w.world.lights().states();
     if (!wants_items(buf, n_out, lights.size())) return;
-    for (size_t i = 0; i < std::min(cap, lights.size()); ++i) {
+    require_capacity(cap, lights.size(), "lights");
+    for (size_t i = 0; i < lights.size(); ++i) {
       e2e_light_t l{};
       l.state = i < states.size() ? static_cast<int32_t>(states[i]) : E2E_LIGHT_NONE;
       l.x = lights[i].position.x;
       l.y = lights[i].position.y;
       buf[i] = l;
     }
-    require_capacity(cap, lights.size(), "lights");
   });
 }
 

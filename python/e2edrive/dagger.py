@@ -25,6 +25,8 @@ results last), so an interrupted round resumed gives the same result as an unint
 OUT/dagger.json holds the configuration; rerunning into OUT with another one is refused."""
 import json
 import os
+import shutil
+import tempfile
 import time
 
 from .atomic import save_figure_atomic, write_text_atomic
@@ -78,22 +80,31 @@ def model_kind(checkpoint):
 
 def training_set_of(checkpoint, data=None):
     """The training set a checkpoint was trained on: `data`, or the set_dir in RUN/train.json
-    beside it. Returns (set_dir, set_json)."""
+    beside it. Returns (set_dir, set_json, recording): the recording found as the engine finds it
+    (`source` relative to the set first, then `source_absolute`)."""
     if data is None:
         run_json = os.path.join(os.path.dirname(os.path.abspath(checkpoint)), 'train.json')
         if not os.path.exists(run_json):
             raise DaggerError('%s: no train.json beside the checkpoint to name its training set; '
                               'give the set with data=' % checkpoint)
         data = _read_json(run_json).get('set_dir')
+        if not isinstance(data, str) or not data:
+            raise DaggerError('%s names no set_dir; give the set with data=' % run_json)
     set_json = os.path.join(os.fspath(data), 'set.json')
     if not os.path.exists(set_json):
         raise DaggerError('%s: the training set of %s is not there (no set.json); collect and '
                           'prepare it again or name it with data=' % (data, checkpoint))
     info = _read_json(set_json)
-    source = info.get('source_absolute') or os.path.join(os.fspath(data), info.get('source', ''))
-    if not os.path.isdir(source):
-        raise DaggerError('%s: the recording of training set %s is not there' % (source, data))
-    return os.fspath(data), info
+    candidates = []
+    if info.get('source'):
+        candidates.append(os.path.normpath(os.path.join(os.fspath(data), info['source'])))
+    if info.get('source_absolute'):
+        candidates.append(info['source_absolute'])
+    for source in candidates:
+        if os.path.isdir(source):
+            return os.fspath(data), info, source
+    raise DaggerError('the recording of training set %s is not there (%s)'
+                      % (data, ' nor '.join(candidates) or 'set.json names none'))
 
 
 def default_schedule(config):
@@ -107,8 +118,12 @@ def aggregate(recordings, out):
     whole or absent. Returns the number of episodes."""
     if os.path.isdir(out):
         return sum(1 for n in os.listdir(out) if not n.startswith('.'))
-    tmp = '%s.tmp.%d' % (out, os.getpid())
-    os.makedirs(tmp)
+    parent, name = os.path.split(os.path.abspath(out))
+    os.makedirs(parent, exist_ok=True)
+    for stale in os.listdir(parent):  # what a killed run left
+        if stale.startswith(name + '.tmp.'):
+            shutil.rmtree(os.path.join(parent, stale), ignore_errors=True)
+    tmp = tempfile.mkdtemp(prefix=name + '.tmp.', dir=parent)
     count = 0
     for prefix, folder in recordings:
         for name in sorted(os.listdir(folder)):
@@ -133,13 +148,15 @@ def _observations(recording):
 
 
 def _learner_share(recording):
-    """The mean share of steps the learner drove, over the recording's episodes."""
-    shares = []
+    """The share of the recording's frames the learner drove (episodes weighted by frames)."""
+    driven = frames = 0.0
     for name in os.listdir(recording):
         meta = os.path.join(recording, name, 'meta.json')
         if not name.startswith('.') and os.path.isfile(meta):
-            shares.append(float(_read_json(meta).get('learner_share', 0.0)))
-    return sum(shares) / len(shares) if shares else 0.0
+            m = _read_json(meta)
+            driven += float(m.get('learner_share', 0.0)) * int(m.get('frames', 0))
+            frames += int(m.get('frames', 0))
+    return driven / frames if frames else 0.0
 
 
 def _strip(evaluation):
@@ -156,9 +173,7 @@ class Dagger:
                  make_bar=None, schedule=None):
         self.start = os.fspath(checkpoint)
         self.kind = model_kind(self.start)
-        self.set_dir, self.set_info = training_set_of(self.start, data)
-        self.base_recording = (self.set_info.get('source_absolute') or
-                               os.path.join(self.set_dir, self.set_info['source']))
+        self.set_dir, self.set_info, self.base_recording = training_set_of(self.start, data)
         self.out, self.config = os.path.join(os.fspath(out), self.kind), config
         self.jobs, self.threads = int(jobs), int(threads)
         self.log = log or (lambda line: None)
@@ -295,8 +310,7 @@ class Dagger:
         times = self.path(r, 'times.json')
         entry['wall_s'] = round(sum(_read_json(times).values()), 1) if os.path.exists(times) \
             else 0.0
-        entry['checkpoint'] = os.path.relpath(self.checkpoint(r), os.path.dirname(self.out)) \
-            if r else self.start
+        entry['checkpoint'] = os.path.abspath(self.checkpoint(r))
         write_text_atomic(done, json.dumps(entry, indent=1))
         return entry
 
@@ -353,7 +367,10 @@ def dagger(init, out='dagger', data=None, jobs=0, threads=0, log=None, make_bar=
     if len(set(kinds)) != len(kinds):
         raise DaggerError('two start checkpoints of the same kind (%s); give at most one CNN and '
                           'one CNN-LSTM' % ', '.join(kinds))
-    identity = dict(config, init={d.kind: os.path.abspath(d.start) for d in loops},
+    # rounds is left out: a finished run may be extended by more rounds.
+    identity = dict({k: v for k, v in config.items() if k != 'rounds'},
+                    init={d.kind: os.path.abspath(d.start) for d in loops},
+                    data={d.kind: os.path.abspath(d.set_dir) for d in loops},
                     custom_schedule=schedule is not None)
     _check_out(out, identity)
     entries = {d.kind: [] for d in loops}

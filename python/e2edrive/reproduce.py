@@ -73,6 +73,14 @@ AGENTS = ('autopilot',) + MODELS
 ROW_NAMES = {'autopilot': 'Autopilot (ours)', 'cnn': 'CNN (ours)', 'cnn_lstm': 'CNN-LSTM (ours)'}
 
 
+def _folder_name(town):
+    """A town as a file-name part: gen:1 -> gen_1, ../maps/Town01.xodr -> Town01."""
+    import re
+    base = os.path.splitext(os.path.basename(town))[0] if '/' in town or town.endswith(
+        '.xodr') else town
+    return re.sub(r'[^A-Za-z0-9_-]', '_', base).lstrip('_.') or 'town'
+
+
 class ConfigMismatch(ValueError):
     """OUT holds another experiment."""
 
@@ -91,6 +99,9 @@ def make_config(scale='tiny', town_train='town1', town_test='town2', seed=0, **o
     config.update(scale=scale, town_train=str(town_train), town_test=str(town_test),
                   seed=int(seed))
     config['extra_train_towns'] = [str(t) for t in config['extra_train_towns']]
+    towns = [str(config.get('town_train', town_train))] + config['extra_train_towns']
+    if len(set(towns)) != len(towns):
+        raise ValueError('a training town is named twice: %s' % ', '.join(towns))
     if config['extra_train_towns'] and int(config['extra_observations']) < 1:
         raise ValueError('extra_observations must be at least 1 with extra training towns, got %r'
                          % config['extra_observations'])
@@ -184,12 +195,12 @@ class _Stages:
             towns = [c['town_train']] + extra
             parts, observations, episodes = [], 0, 0
             for k, town in enumerate(towns):
-                folder = 'train_recording_%s' % town.replace(':', '_').replace('/', '_')
+                folder = 'train_recording_%d_%s' % (k, _folder_name(town))
                 r = self._collect('collect train set in %s' % town, self.path('data', folder),
                                   town, c['train_observations'] if k == 0 else
                                   c['extra_observations'], (0, c['train_vehicles']),
                                   c['seed'] + (10 + k if k else 0))
-                parts.append((folder[len('train_recording_'):], self.path('data', folder)))
+                parts.append(('%d_%s' % (k, _folder_name(town)), self.path('data', folder)))
                 observations += r['observations']
                 episodes += r['episodes']
             aggregate(parts, self.path('data', 'train_recording'))

@@ -226,6 +226,15 @@ TEST_F(WorldApi, SizeQueriesOfVehiclesLightsEventsAndPicture) {
   ASSERT_GT(n, 0u);
   std::vector<e2e_light_t> lights(n);
   ASSERT_EQ(e2e_world_lights(world_, lights.data(), n, &n), E2E_OK);
+  // A short buffer gets nothing (the ABI's one rule), for vehicles and lights alike.
+  lights[0].state = -7;
+  EXPECT_EQ(e2e_world_lights(world_, lights.data(), n - 1, &n), E2E_ERR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(lights[0].state, -7);
+  ASSERT_EQ(e2e_world_lights(world_, lights.data(), n, &n), E2E_OK);
+  vs[0].id = -7;
+  EXPECT_EQ(e2e_world_vehicles(world_, vs.data(), vs.size() - 1, &n), E2E_ERR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(vs[0].id, -7);
+  ASSERT_EQ(e2e_world_lights(world_, nullptr, 0, &n), E2E_OK);
   for (const auto& l : lights) EXPECT_TRUE(l.state >= E2E_LIGHT_GREEN && l.state <= E2E_LIGHT_RED);
 
   ASSERT_EQ(e2e_world_events(world_, 0, nullptr, 0, &n), E2E_OK);

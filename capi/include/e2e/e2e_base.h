@@ -54,7 +54,8 @@ E2E_API const char* e2e_last_error(void);
  * rule: the size it needs goes to its needed / n_out pointer (text counts its NUL); a NULL buffer
  * is a pure query (E2E_OK); a short one is E2E_ERR_BUFFER_TOO_SMALL and nothing is written to it. A job that returns text (e2e_prepare_run, e2e_data_stats) does its work once
  * whatever the buffer: its text is also kept as this thread's last result, which
- * e2e_last_result copies out (same convention) until the next such job on this thread, so a
+ * e2e_last_result copies out (same convention) until the next such job on this thread (a failed
+ * job leaves it empty), so a
  * caller whose buffer was short reads it there instead of running the job again. */
 E2E_API e2e_status_t e2e_last_result(char* buf, size_t cap, size_t* needed);
 

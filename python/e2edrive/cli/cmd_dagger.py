@@ -5,12 +5,12 @@ with the expert taking over each step with probability beta (halved every round 
 new data are aggregated with the model's own training recording and all earlier rounds, prepared
 as its training set was, and the model is fine-tuned (every layer, --epochs per round); then it is
 evaluated on the unseen town's default route and in the training town. DIR/report.md holds a table
-per round, DIR/report.json {"rounds": [{"round", "observations", "cnn", "cnn_lstm", ...}]}.
+per model with a row per round, DIR/report.json {"rounds": [{"round", "observations", "cnn", "cnn_lstm", ...}]}.
 Interrupted, it resumes where it stopped when run again with the same arguments."""
 import json
 import sys
 
-from ..dagger import DEFAULTS, ConfigMismatch, DaggerError, dagger
+from ..dagger import DEFAULTS, ConfigMismatch, DaggerError, dagger, make_config
 from .progress_bar import ProgressBar
 from .usage import UsageError
 
@@ -59,9 +59,13 @@ def run(args):
     if args.jobs < 0 or args.threads < 0:
         raise UsageError('--jobs and --threads must be 0 (all cores) or more')
     try:
+        make_config(**settings)
+    except ValueError as e:  # a bad setting
+        raise UsageError(str(e))
+    try:
         report = dagger(args.init, out=args.out, data=args.data, jobs=args.jobs,
                         threads=args.threads, log=log, make_bar=ProgressBar, **settings)
-    except (ConfigMismatch, DaggerError, ValueError) as e:
+    except (ConfigMismatch, DaggerError) as e:
         raise UsageError(str(e))
     if args.json:
         print(json.dumps(report))
