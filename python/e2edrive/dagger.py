@@ -30,7 +30,7 @@ import tempfile
 import time
 
 from .atomic import save_figure_atomic, write_text_atomic
-from .data import PAPER_WEATHERS, collect, prepare
+from .data import _PREPARE_FIELDS, PAPER_WEATHERS, collect, prepare
 from .evaluate import evaluate
 
 # The loop's settings and their defaults (docs/DAGGER.md says why these values).
@@ -137,25 +137,24 @@ def aggregate(recordings, out):
     return count
 
 
-def _observations(recording):
-    """Recorded frames of a (possibly aggregated) recording: its episodes' meta.json frames."""
-    total = 0
-    for name in os.listdir(recording):
+def _episode_metas(recording):
+    """The meta.json of every episode of a (possibly aggregated) recording, in name order."""
+    for name in sorted(os.listdir(recording)):
         meta = os.path.join(recording, name, 'meta.json')
         if not name.startswith('.') and os.path.isfile(meta):
-            total += int(_read_json(meta).get('frames', 0))
-    return total
+            yield _read_json(meta)
+
+
+def _observations(recording):
+    """Recorded frames of a recording: its episodes' meta.json frames."""
+    return sum(int(m.get('frames', 0)) for m in _episode_metas(recording))
 
 
 def _learner_share(recording):
     """The share of the recording's frames the learner drove (episodes weighted by frames)."""
-    driven = frames = 0.0
-    for name in os.listdir(recording):
-        meta = os.path.join(recording, name, 'meta.json')
-        if not name.startswith('.') and os.path.isfile(meta):
-            m = _read_json(meta)
-            driven += float(m.get('learner_share', 0.0)) * int(m.get('frames', 0))
-            frames += int(m.get('frames', 0))
+    metas = list(_episode_metas(recording))
+    frames = sum(int(m.get('frames', 0)) for m in metas)
+    driven = sum(float(m.get('learner_share', 0.0)) * int(m.get('frames', 0)) for m in metas)
     return driven / frames if frames else 0.0
 
 
@@ -180,21 +179,16 @@ class Dagger:
         self.make_bar = make_bar
         self.schedule = schedule or default_schedule(config)
         options = dict(self.set_info.get('options', {}))
-        self.prepare_options = {k: options[k] for k in (
-            'side_cameras', 'side_steer_shift', 'augment', 'include_noisy', 'small_steer',
-            'small_steer_keep', 'large_steer', 'large_steer_copies', 'balance_hlc',
-            'stationary_keep', 'train_share', 'sequence_length', 'sequence_interval', 'seed',
-            'red_light_horizon_m', 'per_camera_balance', 'start_windows') if k in options}
+        # The set's own preparation options (set.json), as prepare() takes them; how it ran (threads,
+        # skip_bad) is this loop's to choose.
+        self.prepare_options = {k: v for k, v in options.items()
+                                if k in _PREPARE_FIELDS and k not in ('threads', 'skip_bad')}
         self.frame_stride = int(config['frame_stride']) or self._recorded_stride()
         # A sequence model's frames are the set's interval of recorded frames apart, in steps.
         self.interval = int(options.get('sequence_interval', 3)) * self.frame_stride
 
     def _recorded_stride(self):
-        for name in sorted(os.listdir(self.base_recording)):
-            meta = os.path.join(self.base_recording, name, 'meta.json')
-            if os.path.isfile(meta):
-                return int(_read_json(meta).get('frame_stride', 1))
-        return 1
+        return next((int(m.get('frame_stride', 1)) for m in _episode_metas(self.base_recording)), 1)
 
     def path(self, r, *parts):
         return os.path.join(self.out, 'round_%d' % r, *parts)
