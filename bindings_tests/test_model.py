@@ -187,7 +187,13 @@ def test_npz_round_trip_through_numpy(tmp_path):
         np.savez(tmp_path / 'again.npz', **{k: v.astype(np.float64) for k, v in weights.items()})
         dst.import_npz(tmp_path / 'again.npz')
         images, features, _ = batch(src, 3)
-        np.testing.assert_array_equal(dst.predict(images, features), src.predict(images, features))
+        expected = src.predict(images, features)
+        np.testing.assert_array_equal(dst.predict(images, features), expected)
+    with Model(TINY, seed=3) as packed:  # numpy.savez_compressed: deflated entries
+        np.savez_compressed(tmp_path / 'packed.npz', **weights)
+        packed.import_npz(tmp_path / 'packed.npz')
+        np.testing.assert_array_equal(packed.predict(images, features), expected)
+    with Model(TINY, seed=2) as dst:
         del weights['dense2.bias']
         np.savez(tmp_path / 'short.npz', **weights)
         with pytest.raises(E2EError, match="no 'dense2.bias'"):

@@ -18,7 +18,7 @@ function(e2e_layer name)
   target_link_libraries(e2e_${name} PUBLIC ${L_DEPS})
 endfunction()
 
-e2e_layer(base)
+e2e_layer(base DEPS PkgConfig::LIBDEFLATE)
 e2e_layer(map DEPS e2e_base pugixml::pugixml Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs)
 e2e_layer(nn DEPS e2e_base Eigen3::Eigen OpenMP::OpenMP_CXX)
 # The nn kernels pick an instruction set at run time; only these files are built for one.
@@ -28,6 +28,7 @@ set_source_files_properties(nn/kernels/gemm_avx512.cpp PROPERTIES
 e2e_layer(world INCLUDES ${BULLET_INCLUDE_DIRS} DEPS e2e_map ${BULLET_LIBRARIES})
 e2e_layer(render DEPS e2e_world OpenGL::EGL OpenGL::OpenGL)
 e2e_layer(agents DEPS e2e_world e2e_nn)
-e2e_layer(data DEPS e2e_agents e2e_render opencv_imgcodecs OpenMP::OpenMP_CXX)
-e2e_layer(eval DEPS e2e_agents e2e_render opencv_videoio)
+e2e_layer(env DEPS e2e_agents e2e_render)
+e2e_layer(data DEPS e2e_env opencv_imgcodecs OpenMP::OpenMP_CXX)
+e2e_layer(eval DEPS e2e_env opencv_videoio)
 e2e_layer(train DEPS e2e_nn e2e_data)

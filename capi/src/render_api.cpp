@@ -45,17 +45,17 @@ E2E_API e2e_status_t e2e_world_camera_layout(const e2e_world_t* world, int32_t* 
                                              int32_t* height, int32_t* width, size_t* frame_bytes) {
   return api_call("e2e_world_camera_layout", [&] {
     const e2e_world& w = world_with_episode(world);
-    if (count) *count = w.cameras.count();
-    if (height) *height = w.cameras.enabled() ? w.cameras.height() : 0;
-    if (width) *width = w.cameras.enabled() ? w.cameras.width() : 0;
-    if (frame_bytes) *frame_bytes = w.cameras.frame_bytes();
+    if (count) *count = w.env.cameras().count();
+    if (height) *height = w.env.cameras().enabled() ? w.env.cameras().height() : 0;
+    if (width) *width = w.env.cameras().enabled() ? w.env.cameras().width() : 0;
+    if (frame_bytes) *frame_bytes = w.env.cameras().frame_bytes();
   });
 }
 
 E2E_API e2e_status_t e2e_world_render_begin(e2e_world_t* world) {
   return api_call("e2e_world_render_begin", [&] {
     e2e_world& w = world_with_episode(world);
-    w.cameras.begin(w.world, w.snapshot);
+    w.env.cameras().begin(w.env.world());
   });
 }
 
@@ -63,10 +63,10 @@ E2E_API e2e_status_t e2e_world_render_finish(e2e_world_t* world, uint8_t* buf, s
                                              size_t* needed) {
   return api_call("e2e_world_render_finish", [&] {
     e2e_world& w = world_with_episode(world);
-    const size_t bytes = w.cameras.frame_bytes();
-    const e2e::capi::WorldCameras& c = w.cameras;
+    const size_t bytes = w.env.cameras().frame_bytes();
+    const e2e::env::Cameras& c = w.env.cameras();
     if (!wants_bytes(buf, cap, needed, bytes, c.count(), c.height(), c.width())) return;
-    w.cameras.finish(std::span(buf, bytes));
+    w.env.cameras().finish(std::span(buf, bytes));
   });
 }
 
@@ -74,7 +74,7 @@ E2E_API e2e_status_t e2e_world_render_frames_in_flight(const e2e_world_t* world,
   return api_call("e2e_world_render_frames_in_flight", [&] {
     const e2e_world& w = world_with_episode(world);
     require_arg(out, "out");
-    *out = w.cameras.frames_in_flight();
+    *out = w.env.cameras().frames_in_flight();
   });
 }
 
@@ -88,7 +88,7 @@ E2E_API e2e_status_t e2e_world_render_chase(e2e_world_t* world, int32_t width, i
     }
     const size_t bytes = static_cast<size_t>(width) * static_cast<size_t>(height) * 3;
     if (!wants_bytes(buf, cap, needed, bytes, 1, height, width)) return;
-    w.cameras.chase(w.world, w.snapshot, width, height, std::span(buf, bytes));
+    w.env.cameras().chase(w.env.world(), width, height, std::span(buf, bytes));
   });
 }
 
@@ -97,9 +97,9 @@ E2E_API e2e_status_t e2e_world_set_render_pose(e2e_world_t* world, int32_t enabl
   return api_call("e2e_world_set_render_pose", [&] {
     e2e_world& w = world_with_episode(world);
     if (enabled) {
-      w.cameras.set_pose(x, y, yaw);
+      w.env.cameras().set_pose(x, y, yaw);
     } else {
-      w.cameras.clear_pose();
+      w.env.cameras().clear_pose();
     }
   });
 }
@@ -108,7 +108,7 @@ E2E_API e2e_status_t e2e_world_render_device(const e2e_world_t* world, char* buf
                                              size_t* needed) {
   return api_call("e2e_world_render_device", [&] {
     const e2e_world& w = world_with_episode(world);
-    e2e::capi::copy_string_out(w.cameras.device(), buf, cap, needed);
+    e2e::capi::copy_string_out(w.env.cameras().device(), buf, cap, needed);
   });
 }
 

@@ -5,9 +5,7 @@
 
 #include "capi/src/api_guard.hpp"
 #include "capi/src/world_handle.hpp"
-#include "capi/src/world_observation.hpp"
 #include "capi/src/world_params.hpp"
-#include "core/map/seeded_random.hpp"
 #include "core/world/infraction.hpp"
 #include "core/world/leaderboard_score.hpp"
 #include "e2e/e2e.h"
@@ -28,6 +26,24 @@ static_assert(static_cast<int>(e2e::world::InfractionKind::kRouteCompleted) ==
               E2E_INFRACTION_ROUTE_COMPLETED);
 static_assert(static_cast<int>(e2e::world::Severity::kCatastrophic) == E2E_SEVERITY_CATASTROPHIC);
 static_assert(static_cast<int>(e2e::world::LightState::kRed) == E2E_LIGHT_RED);
+// The observation layout is core/env's; the ABI's constants must be its numbers.
+static_assert(e2e::env::kObservationSize == E2E_OBS_SIZE);
+static_assert(e2e::env::kObsSpeed == E2E_OBS_SPEED &&
+              e2e::env::kObsSpeedLimit == E2E_OBS_SPEED_LIMIT);
+static_assert(e2e::env::kObsLight == E2E_OBS_LIGHT &&
+              e2e::env::kObsLightDistance == E2E_OBS_LIGHT_DISTANCE);
+static_assert(e2e::env::kObsCommand == E2E_OBS_COMMAND &&
+              e2e::env::kObsJunctionDistance == E2E_OBS_JUNCTION_DISTANCE);
+static_assert(e2e::env::kObsLaneOffset == E2E_OBS_LANE_OFFSET &&
+              e2e::env::kObsHeading == E2E_OBS_HEADING);
+static_assert(e2e::env::kObsRouteLateral == E2E_OBS_ROUTE_LATERAL &&
+              e2e::env::kObsRouteProgress == E2E_OBS_ROUTE_PROGRESS);
+static_assert(e2e::env::kObsOnLane == E2E_OBS_ON_LANE &&
+              e2e::env::kObsInJunction == E2E_OBS_IN_JUNCTION);
+static_assert(e2e::env::kObsYawRate == E2E_OBS_YAW_RATE &&
+              e2e::env::kObsControl == E2E_OBS_CONTROL);
+static_assert(e2e::env::kObsLeadDistance == E2E_OBS_LEAD_DISTANCE &&
+              e2e::env::kObsLeadClosing == E2E_OBS_LEAD_CLOSING);
 
 namespace {
 
@@ -63,7 +79,7 @@ E2E_API e2e_status_t e2e_world_step(e2e_world_t* world, const e2e_control_t* con
   return api_call("e2e_world_step", [&] {
     e2e_world& w = world_with_episode(world);
     require_arg(control, "control");
-    e2e::capi::step_world(w, *control);
+    w.env.step(e2e::capi::from_c_control(*control));
   });
 }
 
@@ -71,7 +87,7 @@ E2E_API e2e_status_t e2e_world_step_expert(e2e_world_t* world, e2e_control_t* ex
                                            int32_t* noisy_out) {
   return api_call("e2e_world_step_expert", [&] {
     e2e_world& w = world_with_episode(world);
-    const e2e::agents::ExpertStep s = e2e::capi::step_world_expert(w);
+    const e2e::agents::ExpertStep s = w.env.step_expert();
     if (expert_label_out) *expert_label_out = e2e::capi::to_c_control(s.expert);
     if (noisy_out) *noisy_out = s.noisy ? 1 : 0;
   });
@@ -81,7 +97,7 @@ E2E_API e2e_status_t e2e_world_expert_label(e2e_world_t* world, e2e_control_t* l
                                             e2e_control_t* applied_out, int32_t* noisy_out) {
   return api_call("e2e_world_expert_label", [&] {
     e2e_world& w = world_with_episode(world);
-    const e2e::agents::ExpertStep& s = e2e::capi::expert_decision(w);
+    const e2e::agents::ExpertStep& s = w.env.expert_decision();
     if (label_out) *label_out = e2e::capi::to_c_control(s.expert);
     if (applied_out) *applied_out = e2e::capi::to_c_control(s.applied);
     if (noisy_out) *noisy_out = s.noisy ? 1 : 0;
@@ -92,7 +108,7 @@ E2E_API e2e_status_t e2e_world_get_measurements(const e2e_world_t* world, e2e_me
   return api_call("e2e_world_get_measurements", [&] {
     const e2e_world& w = world_with_episode(world);
     require_params(out, "out");
-    const e2e::world::Measurements& m = w.world.measurements();
+    const e2e::world::Measurements& m = w.env.world().measurements();
     e2e_measurements_t v{};
     v.struct_size = out->struct_size;
     v.time_s = m.time_s;
@@ -135,7 +151,7 @@ E2E_API e2e_status_t e2e_world_observation(const e2e_world_t* world, float* buf,
       fail(ErrorCode::kBufferTooSmall,
            "buf holds " + std::to_string(cap) + " floats, need " + std::to_string(E2E_OBS_SIZE));
     }
-    e2e::capi::write_observation(world_with_episode(world).world, buf);
+    world_with_episode(world).env.observe(std::span(buf, cap));
   });
 }
 
@@ -152,7 +168,7 @@ E2E_API e2e_status_t e2e_observation_bounds(float* low, float* high, size_t cap,
       fail(ErrorCode::kBufferTooSmall,
            "buffers hold " + std::to_string(cap) + " floats, need " + std::to_string(E2E_OBS_SIZE));
     }
-    const auto& b = e2e::capi::observation_bounds();
+    const auto& b = e2e::env::observation_bounds();
     std::copy(b.low.begin(), b.low.end(), low);
     std::copy(b.high.begin(), b.high.end(), high);
   });
@@ -167,17 +183,17 @@ E2E_API e2e_status_t e2e_world_get_status(const e2e_world_t* world, e2e_world_st
   return api_call("e2e_world_get_status", [&] {
     const e2e_world& w = world_with_episode(world);
     require_params(out, "out");
-    const auto status = w.world.status();
+    const auto status = w.env.world().status();
     e2e_world_status_t v{};
     v.struct_size = out->struct_size;
     v.status = static_cast<int32_t>(status);
-    v.done = w.world.done();
-    v.truncated = status == e2e::world::EpisodeStatus::kTimeLimit;
-    v.terminated = v.done && !v.truncated;
-    v.reward = w.reward;
-    v.episode_return = w.episode_return;
-    v.time_limit_s = w.world.time_limit_s();
-    v.events = w.world.events().size();
+    v.done = w.env.done();
+    v.truncated = w.env.truncated();
+    v.terminated = w.env.terminated();
+    v.reward = w.env.reward();
+    v.episode_return = w.env.episode_return();
+    v.time_limit_s = w.env.world().time_limit_s();
+    v.events = w.env.world().events().size();
     write_sized(v, out);
   });
 }
@@ -196,7 +212,7 @@ E2E_API e2e_status_t e2e_world_get_counters(const e2e_world_t* world, e2e_world_
   return api_call("e2e_world_get_counters", [&] {
     const e2e_world& w = world_with_episode(world);
     require_params(out, "out");
-    const e2e::world::InfractionCounters& c = w.world.counters();
+    const e2e::world::InfractionCounters& c = w.env.world().counters();
     e2e_world_counters_t v{};
     v.struct_size = out->struct_size;
     std::copy(c.by_kind.begin(), c.by_kind.end(), v.by_kind);
@@ -212,7 +228,7 @@ E2E_API e2e_status_t e2e_world_events(const e2e_world_t* world, size_t first,
                                       e2e_infraction_event_t* buf, size_t cap, size_t* n_out) {
   return api_call("e2e_world_events", [&] {
     const e2e_world& w = world_with_episode(world);
-    const auto& events = w.world.events();
+    const auto& events = w.env.world().events();
     const size_t n = first < events.size() ? events.size() - first : 0;
     if (n_out) *n_out = n;
     if (buf == nullptr) {
@@ -249,13 +265,13 @@ E2E_API e2e_status_t e2e_world_get_score(const e2e_world_t* world, e2e_world_sco
   return api_call("e2e_world_get_score", [&] {
     const e2e_world& w = world_with_episode(world);
     require_params(out, "out");
-    const bool completed = w.world.route_state().completed;
+    const bool completed = w.env.world().route_state().completed;
     e2e_world_score_t v{};
     v.struct_size = out->struct_size;
     v.completed = completed;
-    v.route_completion = completed ? 1.0 : w.world.route_state().progress;
-    v.penalty = e2e::world::infraction_penalty(w.world.counters());
-    v.route_score = w.world.route_score();
+    v.route_completion = completed ? 1.0 : w.env.world().route_state().progress;
+    v.penalty = e2e::world::infraction_penalty(w.env.world().counters());
+    v.route_score = w.env.world().route_score();
     write_sized(v, out);
   });
 }
@@ -264,14 +280,14 @@ E2E_API e2e_status_t e2e_world_state_hash(const e2e_world_t* world, uint64_t* ou
   return api_call("e2e_world_state_hash", [&] {
     const e2e_world& w = world_with_episode(world);
     require_arg(out, "out");
-    *out = w.world.state_hash();
+    *out = w.env.world().state_hash();
   });
 }
 
 E2E_API e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out) {
   return api_call("e2e_seed_next", [&] {
     require_arg(out, "out");
-    *out = e2e::map::SeededRandom(seed).next();
+    *out = e2e::env::next_episode_seed(seed);
   });
 }
 

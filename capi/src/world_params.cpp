@@ -21,7 +21,7 @@ void require_finite_nonneg(double v, const char* field) {
 e2e_world_params_t default_world_params() {
   const world::EpisodeConfig c;
   const agents::NoiseParams n;
-  const RewardPenalties r;
+  const env::RewardPenalties r;
   e2e_world_params_t p{};
   p.struct_size = sizeof(e2e_world_params_t);
   p.seed = c.seed;
@@ -47,12 +47,12 @@ e2e_world_params_t default_world_params() {
   p.penalty_moderate = r.moderate;
   p.penalty_severe = r.severe;
   p.penalty_catastrophic = r.catastrophic;
-  const CameraSettings cam;
-  p.cameras = cam.count;
+  const render::CameraSpec cam;  // the paper's camera
+  p.cameras = 0;
   p.camera_width = cam.width;
   p.camera_height = cam.height;
   p.camera_fov_deg = cam.fov_deg;
-  p.egl_device = cam.egl_device;
+  p.egl_device = -1;
   return p;
 }
 
@@ -64,8 +64,31 @@ e2e_world_params_t read_world_params(const e2e_world_params_t* params, const cha
   return p;
 }
 
-EpisodeSettings episode_settings(const e2e_world_params_t& p) {
-  EpisodeSettings s;
+namespace {
+
+env::CameraSettings camera_settings(const e2e_world_params_t& p) {
+  require(p.cameras == 0 || p.cameras == 1 || p.cameras == 3,
+          "params.cameras must be 0 (none), 1 (centre) or 3 (left, centre, right), got " +
+              std::to_string(p.cameras));
+  env::CameraSettings c;
+  if (p.cameras == 0) return c;
+  require(p.camera_width >= 1 && p.camera_width <= 4096 && p.camera_height >= 1 &&
+              p.camera_height <= 4096,
+          "params.camera_width and camera_height must be in 1..4096, got " +
+              std::to_string(p.camera_width) + " x " + std::to_string(p.camera_height));
+  require(std::isfinite(p.camera_fov_deg) && p.camera_fov_deg > 1 && p.camera_fov_deg < 170,
+          "params.camera_fov_deg must be in (1, 170), got " + std::to_string(p.camera_fov_deg));
+  require(p.egl_device >= -1, "params.egl_device must be -1 (automatic) or a device index, got " +
+                                  std::to_string(p.egl_device));
+  c = env::paper_cameras(p.cameras, p.camera_width, p.camera_height, p.camera_fov_deg);
+  c.egl_device = p.egl_device;
+  return c;
+}
+
+}  // namespace
+
+env::EnvConfig env_config(const e2e_world_params_t& p) {
+  env::EnvConfig s;
   require_arg(p.town, "params.town");
   require_arg(p.weather, "params.weather");
   require(p.route == E2E_ROUTE_DEFAULT || p.route == E2E_ROUTE_RANDOM,
@@ -74,7 +97,7 @@ EpisodeSettings episode_settings(const e2e_world_params_t& p) {
   require(
       p.recovery >= E2E_RECOVERY_NONE && p.recovery <= E2E_RECOVERY_RANDOM,
       "params.recovery must be an e2e_recovery_start_t (0..5), got " + std::to_string(p.recovery));
-  world::EpisodeConfig& c = s.config;
+  world::EpisodeConfig& c = s.episode;
   c.seed = p.seed;
   c.town = p.town;
   c.route =
@@ -103,13 +126,8 @@ EpisodeSettings episode_settings(const e2e_world_params_t& p) {
   require_finite_nonneg(p.penalty_severe, "penalty_severe");
   require_finite_nonneg(p.penalty_catastrophic, "penalty_catastrophic");
   s.penalties = {p.penalty_minor, p.penalty_moderate, p.penalty_severe, p.penalty_catastrophic};
+  s.cameras = camera_settings(p);
   return s;
-}
-
-CameraSettings camera_settings(const e2e_world_params_t& p) {
-  CameraSettings c{p.cameras, p.camera_width, p.camera_height, p.camera_fov_deg, p.egl_device};
-  check_camera_settings(c);
-  return c;
 }
 
 }  // namespace e2e::capi

@@ -13,9 +13,7 @@
 
 #include "capi/src/api_guard.hpp"
 #include "capi/src/world_handle.hpp"
-#include "capi/src/world_observation.hpp"
 #include "core/base/work_pool.hpp"
-#include "core/map/seeded_random.hpp"
 #include "e2e/e2e.h"
 
 using e2e::ErrorCode;
@@ -39,20 +37,20 @@ bool wants_images(const e2e_step_many_params_t& p) {
 
 std::span<uint8_t> frame_of(uint8_t* images, size_t i, const e2e_world& w,
                             const e2e_step_many_params_t& p) {
-  return std::span(images + i * p.image_bytes, w.cameras.frame_bytes());
+  return std::span(images + i * p.image_bytes, w.env.cameras().frame_bytes());
 }
 
 void require_cameras(const e2e_world& w, const e2e_step_many_params_t& p) {
-  if (!w.cameras.enabled()) {
+  if (!w.env.cameras().enabled()) {
     fail(ErrorCode::kBadState,
          "params.images is set but the world renders no cameras (reset it with params.cameras)");
   }
-  if (w.cameras.frame_bytes() > p.image_bytes) {
+  if (w.env.cameras().frame_bytes() > p.image_bytes) {
     fail(ErrorCode::kBufferTooSmall, "params.image_bytes is " + std::to_string(p.image_bytes) +
                                          ", the world's frame needs " +
-                                         std::to_string(w.cameras.frame_bytes()));
+                                         std::to_string(w.env.cameras().frame_bytes()));
   }
-  if (w.cameras.frames_in_flight() > 0) {
+  if (w.env.cameras().frames_in_flight() > 0) {
     fail(ErrorCode::kBadState, "the world has frames in flight: finish them first");
   }
 }
@@ -64,33 +62,31 @@ void step_one(e2e_world* handle, size_t i, const e2e_control_t* controls,
   e2e_world& w = e2e::capi::world_with_episode(handle);
   if (wants_images(p)) require_cameras(w, p);
   if (controls) {
-    e2e::capi::step_world(w, controls[i]);
+    w.env.step(e2e::capi::from_c_control(controls[i]));
   } else {
-    e2e::capi::step_world_expert(w);
+    w.env.step_expert();
   }
-  const auto status = w.world.status();
-  const bool done = w.world.done();
-  const bool truncated = status == e2e::world::EpisodeStatus::kTimeLimit;
-  if (p.rewards) p.rewards[i] = w.reward;
-  if (p.terminated) p.terminated[i] = done && !truncated;
-  if (p.truncated) p.truncated[i] = truncated;
+  const bool done = w.env.done();
+  if (p.rewards) p.rewards[i] = w.env.reward();
+  if (p.terminated) p.terminated[i] = w.env.terminated();
+  if (p.truncated) p.truncated[i] = w.env.truncated();
   if (p.ended) p.ended[i] = done && p.auto_reset;
   if (done && p.auto_reset) {
     if (p.final_observations) {
-      e2e::capi::write_observation(w.world, p.final_observations + i * E2E_OBS_SIZE);
+      w.env.observe(std::span(p.final_observations + i * E2E_OBS_SIZE, E2E_OBS_SIZE));
     }
-    if (p.final_images) w.cameras.render(w.world, w.snapshot, frame_of(p.final_images, i, w, p));
+    if (p.final_images) w.env.cameras().render(w.env.world(), frame_of(p.final_images, i, w, p));
     e2e_world_params_t next = w.params;
-    next.seed = e2e::map::SeededRandom(next.seed).next();
+    next.seed = e2e::env::next_episode_seed(next.seed);
     e2e::capi::reset_world(w, next);
   }
-  if (p.observations) e2e::capi::write_observation(w.world, p.observations + i * E2E_OBS_SIZE);
-  if (p.images) w.cameras.begin(w.world, w.snapshot);
+  if (p.observations) w.env.observe(std::span(p.observations + i * E2E_OBS_SIZE, E2E_OBS_SIZE));
+  if (p.images) w.env.cameras().begin(w.env.world());
 }
 
 void finish_one(e2e_world* handle, size_t i, const e2e_step_many_params_t& p) {
   e2e_world& w = e2e::capi::world_with_episode(handle);
-  if (w.cameras.frames_in_flight() > 0) w.cameras.finish(frame_of(p.images, i, w, p));
+  if (w.env.cameras().frames_in_flight() > 0) w.env.cameras().finish(frame_of(p.images, i, w, p));
 }
 
 // The first failure by world index, so that the message does not depend on thread timing.

@@ -44,7 +44,7 @@ E2E_API e2e_status_t e2e_world_vehicles(const e2e_world_t* world, e2e_vehicle_po
     const e2e_world& cw = world_with_episode(world);
     // The snapshot is scratch of the handle, not part of its observable state.
     e2e_world& w = const_cast<e2e_world&>(cw);
-    w.world.snapshot(w.snapshot);
+    w.env.world().snapshot(w.snapshot);
     const auto& vs = w.snapshot.vehicles;
     if (!wants_items(buf, n_out, vs.size())) return;
     require_capacity(cap, vs.size(), "vehicles");
@@ -74,8 +74,8 @@ E2E_API e2e_status_t e2e_world_lights(const e2e_world_t* world, e2e_light_t* buf
                                       size_t* n_out) {
   return api_call("e2e_world_lights", [&] {
     const e2e_world& w = world_with_episode(world);
-    const auto& lights = w.world.network().traffic_lights();
-    const auto& states = w.world.lights().states();
+    const auto& lights = w.env.world().network().traffic_lights();
+    const auto& states = w.env.world().lights().states();
     if (!wants_items(buf, n_out, lights.size())) return;
     require_capacity(cap, lights.size(), "lights");
     for (size_t i = 0; i < lights.size(); ++i) {
@@ -93,9 +93,9 @@ E2E_API e2e_status_t e2e_world_draw_topdown(e2e_world_t* world, double pixels_pe
                                             int32_t* height) {
   return api_call("e2e_world_draw_topdown", [&] {
     e2e_world& w = world_with_episode(world);
-    if (!w.view || !w.view->shows(w.world, pixels_per_m)) {
+    if (!w.view || !w.view->shows(w.env.world(), pixels_per_m)) {
       w.view.reset();
-      w.view = std::make_unique<e2e::eval::TopdownView>(w.world, pixels_per_m);
+      w.view = std::make_unique<e2e::eval::TopdownView>(w.env.world(), pixels_per_m);
     }
     const cv::Size size = w.view->size();
     const size_t bytes = static_cast<size_t>(size.width) * static_cast<size_t>(size.height) * 3;
@@ -113,7 +113,7 @@ E2E_API e2e_status_t e2e_world_draw_topdown(e2e_world_t* world, double pixels_pe
                                            " (" + std::to_string(size.height) + " x " +
                                            std::to_string(size.width) + " x 3)");
     }
-    w.view->draw(w.world, w.frame);
+    w.view->draw(w.env.world(), w.frame);
     cv::Mat rgb(size, CV_8UC3, buf);
     cv::cvtColor(w.frame, rgb, cv::COLOR_BGR2RGB);
   });

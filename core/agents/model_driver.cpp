@@ -5,9 +5,9 @@
 #include <cstring>
 #include <utility>
 
-#include "core/agents/model_inputs.hpp"
 #include "core/base/error.hpp"
 #include "core/nn/io/checkpoint.hpp"
+#include "core/nn/model/driving_inputs.hpp"
 
 namespace e2e::agents {
 namespace {
@@ -29,10 +29,10 @@ ModelDriver::ModelDriver(std::unique_ptr<nn::Model> model, ModelDriverOptions op
   require(model_->outputs() == 3, "model driver: model '" + spec.name + "' has " +
                                       std::to_string(model_->outputs()) +
                                       " outputs; driving needs 3 (steer, throttle, brake)");
-  require(spec.features_per_step() == kModelFeatures,
+  require(spec.features_per_step() == nn::kModelFeatures,
           "model driver: model '" + spec.name + "' takes " +
               std::to_string(spec.features_per_step()) + " vector inputs per step; driving gives " +
-              std::to_string(kModelFeatures) + " (measurements 3, hlc 4)");
+              std::to_string(nn::kModelFeatures) + " (measurements 3, hlc 4)");
   require(options_.sequence_interval >= 1,
           "model driver: sequence interval must be at least 1, got " +
               std::to_string(options_.sequence_interval));
@@ -88,16 +88,16 @@ world::VehicleControl ModelDriver::drive(std::span<const std::uint8_t> frame,
              model_->spec().name + "' takes " + std::to_string(frame_height()) + " x " +
              std::to_string(frame_width()) + " x " + std::to_string(frame_channels()) + " = " +
              std::to_string(frame_bytes()));
-  float measurements[kModelMeasurements];
-  const bool red = red_light_input(m.light == world::LightState::kRed, m.light_distance_m,
-                                   model_->spec().red_light_horizon_m);
-  model_measurements(m.speed_kmh, m.speed_limit_kmh, red, measurements);
-  float features[kModelFeatures];
-  model_features(measurements, static_cast<std::int32_t>(m.command), features);
+  float measurements[nn::kModelMeasurements];
+  const bool red = nn::red_light_input(m.light == world::LightState::kRed, m.light_distance_m,
+                                       model_->spec().red_light_horizon_m);
+  nn::model_measurements(m.speed_kmh, m.speed_limit_kmh, red, measurements);
+  float features[nn::kModelFeatures];
+  nn::model_features(measurements, static_cast<std::int32_t>(m.command), features);
 
   // This frame's features, once, into its slot of the ring.
   const std::size_t slot = static_cast<std::size_t>(frames_) % slots_;
-  model_->step_features(frame.data(), frame.size(), features, kModelFeatures,
+  model_->step_features(frame.data(), frame.size(), features, nn::kModelFeatures,
                         ring_.data() + slot * feature_size_, feature_size_);
   // Step j of the sequence (oldest first) is the frame (S-1-j) intervals back, or the oldest
   // frame kept when that one has not been seen yet.

@@ -27,7 +27,7 @@ NoiseInjector::NoiseInjector(NoiseParams params) : params_(params) {
 }
 
 void NoiseInjector::reset(std::uint64_t seed) {
-  random_ = map::SeededRandom(seed ^ 0x0150ull);
+  random_ = SeededRandom(seed ^ 0x0150ull);
   until_next_ = random_.uniform(params_.min_gap_s, params_.max_gap_s);
   burst_left_ = 0;
   noisy_ = false;

@@ -7,7 +7,7 @@
 // applied command differs.
 #include <cstdint>
 
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/world/vehicle_control.hpp"
 
 namespace e2e::agents {
@@ -32,7 +32,7 @@ class NoiseInjector {
 
  private:
   NoiseParams params_;
-  map::SeededRandom random_{0};
+  SeededRandom random_{0};
   double until_next_ = 0, burst_left_ = 0, burst_length_ = 0;
   double steer_ = 0, throttle_ = 0;
   bool noisy_ = false;

@@ -6,22 +6,22 @@
 #include <vector>
 
 #include "core/base/error.hpp"
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 
 namespace e2e::data {
 namespace {
 
-void brightness(cv::Mat& image, map::SeededRandom& r) {
+void brightness(cv::Mat& image, SeededRandom& r) {
   // A shift of up to a fifth of the range either way, like a change of exposure.
   image.convertTo(image, -1, 1.0, r.uniform(-50.0, 50.0));
 }
 
-void contrast(cv::Mat& image, map::SeededRandom& r) {
+void contrast(cv::Mat& image, SeededRandom& r) {
   const double alpha = r.uniform(0.6, 1.5);
   image.convertTo(image, -1, alpha, 128.0 * (1.0 - alpha));
 }
 
-void gaussian_noise(cv::Mat& image, map::SeededRandom& r) {
+void gaussian_noise(cv::Mat& image, SeededRandom& r) {
   cv::Mat noise(image.size(), CV_16SC3);
   cv::RNG rng(r.next());
   rng.fill(noise, cv::RNG::NORMAL, 0.0, r.uniform(4.0, 16.0));
@@ -31,12 +31,12 @@ void gaussian_noise(cv::Mat& image, map::SeededRandom& r) {
   wide.convertTo(image, CV_8UC3);
 }
 
-void blur(cv::Mat& image, map::SeededRandom& r) {
+void blur(cv::Mat& image, SeededRandom& r) {
   const int k = r.chance(0.5) ? 3 : 5;
   cv::GaussianBlur(image, image, cv::Size(k, k), r.uniform(0.8, 2.0));
 }
 
-void dark_polygons(cv::Mat& image, map::SeededRandom& r) {
+void dark_polygons(cv::Mat& image, SeededRandom& r) {
   // Shadow-like patches: 1-3 polygons of 3-6 corners, each darkening what lies below it.
   const int count = 1 + static_cast<int>(r.index(3));
   for (int p = 0; p < count; ++p) {
@@ -74,7 +74,7 @@ Augmentation augmentation_from_id(int id) {
 
 void apply_augmentation(cv::Mat& image, Augmentation kind, std::uint64_t seed) {
   require(image.type() == CV_8UC3, "augmentation: the image must be 8-bit with 3 channels");
-  map::SeededRandom r(seed);
+  SeededRandom r(seed);
   switch (kind) {
     case Augmentation::kNone:
       return;

@@ -10,13 +10,13 @@
 #include <opencv2/imgproc.hpp>
 #include <tuple>
 
-#include "core/agents/model_inputs.hpp"
 #include "core/base/error.hpp"
 #include "core/base/first_exception.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/data/augmentation.hpp"
 #include "core/data/pixel_cache.hpp"
 #include "core/data/recording_layout.hpp"
-#include "core/map/seeded_random.hpp"
+#include "core/nn/model/driving_inputs.hpp"
 
 namespace e2e::data {
 namespace {
@@ -32,11 +32,10 @@ constexpr std::size_t kMaxSkippedProblems = 20;
 std::string BatchReader::read_step(const EpisodeRecord& ep, const LogRow& row, int camera,
                                    int augment, std::uint64_t augment_seed, std::uint8_t* rgb,
                                    float* measurements, std::int32_t& hlc, char& missing) const {
-  agents::model_measurements(
-      row.speed_kmh, row.speed_limit_kmh,
-      agents::red_light_input(row.traffic_light == agents::kRecordedRedLight, row.light_distance_m,
-                              set_->red_light_horizon_m),
-      measurements);
+  nn::model_measurements(row.speed_kmh, row.speed_limit_kmh,
+                         nn::red_light_input(row.traffic_light == nn::kRecordedRedLight,
+                                             row.light_distance_m, set_->red_light_horizon_m),
+                         measurements);
   hlc = row.hlc;
   if (options_.pixel_cache) {
     const auto episode = static_cast<int>(&ep - set_->episodes.data());
@@ -170,8 +169,7 @@ void BatchReader::group_windows() {
 
 void BatchReader::shared_order(int epoch, std::vector<std::size_t>& order,
                                std::vector<std::size_t>& aug) {
-  map::SeededRandom r(options_.seed ^
-                      (0x5851F42D4C957F2Dull * static_cast<std::uint64_t>(epoch + 1)));
+  SeededRandom r(options_.seed ^ (0x5851F42D4C957F2Dull * static_cast<std::uint64_t>(epoch + 1)));
   const std::size_t run = static_cast<std::size_t>(options_.run_length);
   std::vector<std::pair<std::size_t, std::size_t>> runs;  // [begin, end) into grouped_
   std::size_t g = 0;
@@ -218,8 +216,8 @@ void BatchReader::produce() {
         if (options_.shared_frames) {
           shared_order(epoch, order, aug);
         } else if (options_.shuffle) {
-          map::SeededRandom r(options_.seed ^
-                              (0xA24BAED4963EE407ull * static_cast<std::uint64_t>(epoch + 1)));
+          SeededRandom r(options_.seed ^
+                         (0xA24BAED4963EE407ull * static_cast<std::uint64_t>(epoch + 1)));
           for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[r.index(i)]);
         }
       }

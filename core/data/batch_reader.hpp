@@ -30,14 +30,14 @@
 #include <thread>
 #include <vector>
 
-#include "core/agents/model_inputs.hpp"
 #include "core/data/training_set.hpp"
+#include "core/nn/model/driving_inputs.hpp"
 
 namespace e2e::data {
 
 class PixelCache;
 
-inline constexpr int kMeasurementsPerStep = agents::kModelMeasurements;
+inline constexpr int kMeasurementsPerStep = nn::kModelMeasurements;
 inline constexpr int kTargets = 3;
 
 struct BatchReaderOptions {

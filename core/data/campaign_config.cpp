@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/base/checksum.hpp"
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/data/json_text.hpp"
-#include "core/map/seeded_random.hpp"
-#include "core/nn/io/crc32.hpp"
 #include "core/world/weather.hpp"
 
 namespace e2e::data {
@@ -24,13 +24,12 @@ constexpr double kNoiseAlpha = 0.6180339887498949;      // golden ratio - 1
 constexpr double kRecoveryAlpha = 0.41421356237309515;  // sqrt(2) - 1
 
 std::uint64_t episode_seed(std::uint64_t campaign_seed, int index) {
-  map::SeededRandom r(campaign_seed ^
-                      (0xD1B54A32D192ED03ull * static_cast<std::uint64_t>(index + 1)));
+  SeededRandom r(campaign_seed ^ (0xD1B54A32D192ED03ull * static_cast<std::uint64_t>(index + 1)));
   return r.next();
 }
 
 std::uint32_t file_crc32(const std::string& path) {
-  return nn::crc32(read_file(path));
+  return crc32(read_file(path));
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ struct CampaignConfig {
   std::string out;               // the recording folder
   int jobs = 0;                  // parallel workers, each with a world and a renderer; 0: cores
   int png_threads = 0;           // PNG encoders; 0: as many as jobs
-  int png_compression = 1;       // 1: the built-in encoder; 0, 2..9: libpng at that zlib level
+  int png_compression = 1;       // deflate level of the PNGs (png_encoder.hpp): 1 fastest .. 9
   int shadow_map_size = -1;      // -1: the renderer's default; 0: no shadows
   std::string software_version;  // written into every meta.json
   // The expert's smooth (IDM) stops of old instead of decisive ones (autopilot.hpp), for the

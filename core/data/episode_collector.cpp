@@ -4,9 +4,8 @@
 #include <optional>
 #include <span>
 
-#include "core/agents/expert_driver.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/data/episode_recorder.hpp"
-#include "core/map/seeded_random.hpp"
 
 namespace e2e::data {
 namespace {
@@ -54,26 +53,27 @@ EpisodeCollector::~EpisodeCollector() = default;
 
 EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atomic<bool>& stop,
                                         std::atomic<std::int64_t>& counter) {
-  world_.reset(plan.episode);
-  if (!renderer_) {
-    render::RendererOptions options;
-    if (config_.shadow_map_size >= 0) options.shadow_map_size = config_.shadow_map_size;
-    renderer_ = std::make_unique<render::Renderer>(world_.network(), world_.scene(), options);
-    for (std::size_t c = 0; c < renderer_->cameras().size(); ++c)
-      images_.emplace_back(renderer_->image_bytes(c));
+  env::EnvConfig setup;
+  setup.episode = plan.episode;
+  setup.autopilot.decisive_stop = !config_.smooth_stops;
+  setup.noise.enabled = plan.noise;
+  setup.expert_seed = plan.episode.seed ^ 0x6E6F697365ull;
+  setup.cameras = env::paper_cameras(3);
+  if (config_.shadow_map_size >= 0) setup.cameras.shadow_map_size = config_.shadow_map_size;
+  env_.reset(setup);
+  env::Cameras& cameras = env_.cameras();
+  const world::World& world = env_.world();
+  if (frame_.size() != cameras.frame_bytes()) {
+    frame_.assign(cameras.frame_bytes(), 0);
+    spans_.clear();
+    std::size_t at = 0;
+    for (std::size_t c = 0; c < cameras.rig().size(); ++c) {
+      spans_.emplace_back(frame_.data() + at, cameras.image_bytes(c));
+      at += cameras.image_bytes(c);
+    }
   }
-  renderer_->set_weather(world_.weather());
 
-  agents::NoiseParams noise;
-  noise.enabled = plan.noise;
-  agents::AutopilotParams autopilot;
-  autopilot.decisive_stop = !config_.smooth_stops;
-  agents::ExpertDriver expert(autopilot, noise);
-  expert.reset(world_, plan.episode.seed ^ 0x6E6F697365ull);
-
-  std::vector<std::span<std::uint8_t>> spans;
-  for (auto& image : images_) spans.emplace_back(image);
-  EpisodeRecorder recorder(config_.out, plan.name, renderer_->cameras(), writer_);
+  EpisodeRecorder recorder(config_.out, plan.name, cameras.rig(), writer_);
   if (!config_.learner.empty() && !learner_) {
     agents::ModelDriverOptions options;
     options.sequence_interval = config_.learner_sequence_interval;
@@ -83,18 +83,18 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
   }
   if (learner_) learner_->reset();
   std::size_t centre = 0;
-  for (std::size_t c = 0; c < renderer_->cameras().size(); ++c)
-    if (renderer_->cameras()[c].name == "center") centre = c;
+  for (std::size_t c = 0; c < cameras.rig().size(); ++c)
+    if (cameras.rig()[c].name == "center") centre = c;
   // Who drives each step under a learner: its own stream, so that the expert's noise and the
   // world do not depend on it.
-  map::SeededRandom mix(plan.episode.seed ^ 0x646167676572ull);
+  SeededRandom mix(plan.episode.seed ^ 0x646167676572ull);
 
   // Two frames are in flight: frame k is begun, the world computes step k while the rasteriser
   // draws, frame k + 1 is begun, and only then is frame k read back and handed to the recorder.
   std::optional<LogRow> in_flight;
   const auto land = [&] {
-    renderer_->finish_frame(spans);
-    recorder.add_frame(*in_flight, spans);
+    cameras.finish(frame_);
+    recorder.add_frame(*in_flight, spans_);
     in_flight.reset();
     counter.fetch_add(1, std::memory_order_relaxed);
   };
@@ -102,43 +102,44 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
   bool stopped = false;
   std::int64_t learner_steps = 0;
   std::uint64_t step = 0;
-  while (!world_.done() && recorder.frames() + (in_flight ? 1 : 0) < plan.frame_budget) {
+  while (!world.done() && recorder.frames() + (in_flight ? 1 : 0) < plan.frame_budget) {
     if (stop.load(std::memory_order_relaxed)) {
       stopped = true;
       break;
     }
-    const world::Measurements m = world_.measurements();
+    const world::Measurements m = world.measurements();
     if (recovering && m.on_lane && std::abs(m.lane_offset_m) < kRecoveredOffsetM &&
         std::abs(m.heading_error_rad) < kRecoveredHeadingRad)
       recovering = false;
     const bool recorded = step % static_cast<std::uint64_t>(config_.frame_stride) == 0;
     if (learner_) {
       // The learner needs this step's frame before it acts: render it now.
-      world_.snapshot(snapshot_);
-      renderer_->begin_frame(snapshot_);
-      renderer_->finish_frame(spans);
-      agents::ExpertStep s = expert.decide(world_);
-      const world::VehicleControl learned = learner_->drive(spans[centre], m);
+      cameras.render(world, frame_);
+      agents::ExpertStep s = env_.expert_decision();
+      const world::VehicleControl learned = learner_->drive(spans_[centre], m);
       const bool expert_drives = mix.unit() < config_.expert_share;
-      world_.step(expert_drives ? s.applied : learned);
-      if (!expert_drives) ++learner_steps;
-      if (!expert_drives) s.noisy = false;  // the expert's noise was not applied
+      if (expert_drives) {
+        env_.step_expert();
+      } else {
+        env_.step(learned);
+        ++learner_steps;
+        s.noisy = false;  // the expert's noise was not applied
+      }
       if (recorded) {
-        recorder.add_frame(log_row(m, world_, s, recovering), spans);
+        recorder.add_frame(log_row(m, world, s, recovering), spans_);
         counter.fetch_add(1, std::memory_order_relaxed);
       }
     } else if (recorded) {
-      world_.snapshot(snapshot_);
-      renderer_->begin_frame(snapshot_);
-      const agents::ExpertStep s = expert.step(world_);
+      cameras.begin(world);
+      const agents::ExpertStep s = env_.step_expert();
       if (in_flight) land();
-      in_flight = log_row(m, world_, s, recovering);
+      in_flight = log_row(m, world, s, recovering);
     } else {
-      expert.step(world_);
+      env_.step_expert();
     }
     ++step;
   }
-  if (in_flight) land();  // also when stopping: the renderer must have no frame left in flight
+  if (in_flight) land();  // also when stopping: the cameras must have no frame left in flight
   if (stopped) return {false, recorder.frames()};
 
   EpisodeMeta meta;
@@ -152,9 +153,9 @@ EpisodeOutcome EpisodeCollector::record(const EpisodePlan& plan, const std::atom
   meta.recovery = plan.recovery ? "random" : "none";
   meta.frame_stride = config_.frame_stride;
   meta.control_dt = plan.episode.control_dt;
-  meta.cameras = renderer_->cameras();
+  meta.cameras = cameras.rig();
   meta.software_version = config_.software_version;
-  meta.end = end_name(world_, recorder.frames() >= plan.frame_budget);
+  meta.end = end_name(world, recorder.frames() >= plan.frame_budget);
   if (learner_)
     meta.learner_share =
         step > 0 ? static_cast<double>(learner_steps) / static_cast<double>(step) : 0.0;

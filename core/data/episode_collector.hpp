@@ -1,8 +1,8 @@
 #pragma once
-// One collection worker's tools: its own World and (once the town is known) its own Renderer with
-// its own EGL context, and the loop that drives the expert through a planned episode and records
-// every frame_stride-th step. The camera frame of a step is rendered while the world computes that
-// step, and PNG encoding runs on the shared writer's threads.
+// One collection worker's tools: its own env (a World, its expert and, once the town is known, its
+// cameras with their own EGL context), and the loop that drives the expert through a planned
+// episode and records every frame_stride-th step. The camera frame of a step is rendered while the
+// world computes that step, and PNG encoding runs on the shared writer's threads.
 //
 // With a learner (CampaignConfig::learner, DAgger) the model drives instead, from the centre
 // camera rendered at every step (it needs the frame before it acts, so frames are not overlapped
@@ -11,13 +11,13 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/agents/model_driver.hpp"
 #include "core/data/campaign_config.hpp"
 #include "core/data/png_write_queue.hpp"
-#include "core/render/renderer.hpp"
-#include "core/world/world.hpp"
+#include "core/env/env.hpp"
 
 namespace e2e::data {
 
@@ -40,11 +40,10 @@ class EpisodeCollector {
  private:
   const CampaignConfig& config_;
   PngWriteQueue& writer_;
-  world::World world_;
+  env::Env env_;
   std::unique_ptr<agents::ModelDriver> learner_;
-  std::unique_ptr<render::Renderer> renderer_;
-  world::WorldSnapshot snapshot_;
-  std::vector<std::vector<std::uint8_t>> images_;
+  std::vector<std::uint8_t> frame_;             // the cameras' images one after another
+  std::vector<std::span<std::uint8_t>> spans_;  // each camera's image in frame_
 };
 
 }  // namespace e2e::data

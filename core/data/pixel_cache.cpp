@@ -17,7 +17,7 @@
 #include "core/base/file_read.hpp"
 #include "core/base/first_exception.hpp"
 #include "core/data/recording_layout.hpp"
-#include "core/nn/io/crc32.hpp"
+#include "core/base/checksum.hpp"
 
 namespace e2e::data {
 namespace {
@@ -32,7 +32,7 @@ std::uint64_t key_of(int episode, int camera, std::size_t row) {
 }
 
 std::uint32_t set_crc(const TrainingSet& set) {
-  return nn::crc32(read_file(set.dir + "/set.json"));
+  return crc32(read_file(set.dir + "/set.json"));
 }
 
 std::vector<std::uint64_t> frame_keys(const TrainingSet& set) {

@@ -4,28 +4,32 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <string>
 
+#include <libdeflate.h>
+
+#include "core/base/checksum.hpp"
 #include "core/base/error.hpp"
-#include "core/data/deflate_encoder.hpp"
 
 namespace e2e::data {
 namespace {
 
-// Slicing by 8: entry[k][b] is the CRC of byte b followed by k zero bytes.
-struct CrcTable {
-  std::array<std::array<std::uint32_t, 256>, 8> entry{};
-  CrcTable() {
-    for (std::uint32_t n = 0; n < 256; ++n) {
-      std::uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      entry[0][n] = c;
+// One compressor per thread and level, made on first use (libdeflate's are not thread-safe and
+// cost some 100 KB to set up).
+libdeflate_compressor& compressor(int level) {
+  struct Owned {
+    std::array<libdeflate_compressor*, 10> by_level{};
+    ~Owned() {
+      for (libdeflate_compressor* c : by_level)
+        if (c) libdeflate_free_compressor(c);
     }
-    for (std::uint32_t n = 0; n < 256; ++n)
-      for (std::size_t k = 1; k < 8; ++k)
-        entry[k][n] = entry[0][entry[k - 1][n] & 0xFF] ^ (entry[k - 1][n] >> 8);
-  }
-};
-const CrcTable kCrc;
+  };
+  thread_local Owned owned;
+  libdeflate_compressor*& c = owned.by_level[static_cast<std::size_t>(level)];
+  if (c == nullptr) c = libdeflate_alloc_compressor(level);
+  if (c == nullptr) fail(ErrorCode::kOutOfMemory, "png: cannot make a deflate compressor");
+  return *c;
+}
 
 void put_be32(std::vector<std::uint8_t>& out, std::uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
@@ -37,7 +41,7 @@ void close_chunk(std::vector<std::uint8_t>& out, std::size_t type_at) {
   for (int k = 0; k < 4; ++k)
     out[type_at - 4 + static_cast<std::size_t>(k)] =
         static_cast<std::uint8_t>(length >> (24 - 8 * k));
-  put_be32(out, crc32(0, out.data() + type_at, length + 4));
+  put_be32(out, crc32(std::span<const std::uint8_t>(out.data() + type_at, length + 4)));
 }
 
 std::size_t open_chunk(std::vector<std::uint8_t>& out, const char* type) {
@@ -49,24 +53,11 @@ std::size_t open_chunk(std::vector<std::uint8_t>& out, const char* type) {
 
 }  // namespace
 
-std::uint32_t crc32(std::uint32_t crc, const std::uint8_t* data, std::size_t size) {
-  const auto& t = kCrc.entry;
-  crc = ~crc;
-  for (; size >= 8; size -= 8, data += 8) {
-    std::uint32_t lo = 0, hi = 0;
-    std::memcpy(&lo, data, 4);  // little-endian, as every target of this project
-    std::memcpy(&hi, data + 4, 4);
-    lo ^= crc;
-    crc = t[7][lo & 0xFF] ^ t[6][(lo >> 8) & 0xFF] ^ t[5][(lo >> 16) & 0xFF] ^ t[4][lo >> 24] ^
-          t[3][hi & 0xFF] ^ t[2][(hi >> 8) & 0xFF] ^ t[1][(hi >> 16) & 0xFF] ^ t[0][hi >> 24];
-  }
-  for (; size > 0; --size) crc = t[0][(crc ^ *data++) & 0xFF] ^ (crc >> 8);
-  return ~crc;
-}
-
 void encode_png_rgb(std::span<const std::uint8_t> rgb, int width, int height,
-                    std::vector<std::uint8_t>& out) {
+                    std::vector<std::uint8_t>& out, int level) {
   require(width >= 1 && height >= 1, "png: width and height must be positive");
+  require(level >= 0 && level <= 9,
+          "png: the compression level must be 0..9, got " + std::to_string(level));
   const std::size_t row = static_cast<std::size_t>(width) * 3;
   require(rgb.size() == row * static_cast<std::size_t>(height),
           "png: the RGB buffer does not hold width x height x 3 bytes");
@@ -87,17 +78,23 @@ void encode_png_rgb(std::span<const std::uint8_t> rgb, int width, int height,
     std::memcpy(rows.data() + y * (row + 1) + 1, rgb.data() + y * row, row);
   }
   at = open_chunk(out, "IDAT");
-  deflate_rows(rows.data(), rows.size(), 3, row + 1, out);
+  libdeflate_compressor& c = compressor(level);
+  const std::size_t data_at = out.size();
+  out.resize(data_at + libdeflate_zlib_compress_bound(&c, rows.size()));
+  const std::size_t packed = libdeflate_zlib_compress(&c, rows.data(), rows.size(),
+                                                      out.data() + data_at, out.size() - data_at);
+  if (packed == 0) fail(ErrorCode::kInternal, "png: the compressed rows exceed their bound");
+  out.resize(data_at + packed);
   close_chunk(out, at);
   at = open_chunk(out, "IEND");
   close_chunk(out, at);
 }
 
 void write_png_rgb(const std::string& path, std::span<const std::uint8_t> rgb, int width,
-                   int height) {
+                   int height, int level) {
   thread_local std::vector<std::uint8_t> file;  // one buffer per writer thread, reused
   file.clear();
-  encode_png_rgb(rgb, width, height, file);
+  encode_png_rgb(rgb, width, height, file, level);
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) fail(ErrorCode::kIo, path + ": cannot write the PNG: " + std::strerror(errno));
   const bool written = std::fwrite(file.data(), 1, file.size(), f) == file.size();

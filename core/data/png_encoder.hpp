@@ -1,8 +1,9 @@
 #pragma once
-// PNG files of the recorder's RGB camera frames, written without libpng: 8-bit RGB, no
-// interlace, filter type 0 on every row (rendered frames compress best unfiltered when matches
-// look one pixel back and one row up), one IDAT chunk from deflate_rows(). Lossless; any PNG
-// reader decodes it (tests decode with OpenCV's libpng).
+// PNG files of the recorder's RGB camera frames: 8-bit RGB, no interlace, filter type 0 on every
+// row (rendered frames compress best unfiltered at the fast levels: flat sky, road and walls
+// repeat one pixel back and one row up, which deflate's matches find without a filter), one IDAT
+// chunk compressed by libdeflate. Lossless; any PNG reader decodes it (tests decode with OpenCV's
+// libpng).
 #include <cstdint>
 #include <span>
 #include <string>
@@ -10,15 +11,17 @@
 
 namespace e2e::data {
 
-// The PNG file of an RGB image (height rows of width x 3 bytes), appended to `out`.
+// The campaigns' level: libdeflate's fastest, files a little smaller than zlib's level 1.
+inline constexpr int kDefaultPngLevel = 1;
+
+// The PNG file of an RGB image (height rows of width x 3 bytes) at compression `level` (0: stored,
+// 1 fastest .. 9 smallest), appended to `out`. kInvalidArg for a bad size or level.
 void encode_png_rgb(std::span<const std::uint8_t> rgb, int width, int height,
-                    std::vector<std::uint8_t>& out);
+                    std::vector<std::uint8_t>& out, int level = kDefaultPngLevel);
 
-// Writes it to `path`; Error(kIo) naming the file when it cannot be written whole.
+// Writes it to `path`; Error(kIo) naming the file when it cannot be written whole (nothing of it
+// is left then).
 void write_png_rgb(const std::string& path, std::span<const std::uint8_t> rgb, int width,
-                   int height);
-
-// CRC-32 (ISO 3309, as PNG chunks carry it) of data, continuing from `crc` (0 to start).
-std::uint32_t crc32(std::uint32_t crc, const std::uint8_t* data, std::size_t size);
+                   int height, int level = kDefaultPngLevel);
 
 }  // namespace e2e::data

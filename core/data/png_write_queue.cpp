@@ -2,10 +2,6 @@
 
 #include <exception>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "core/base/error.hpp"
 #include "core/data/png_encoder.hpp"
 
@@ -73,28 +69,10 @@ void PngWriteQueue::wait(const std::shared_ptr<Group>& group) {
 
 void PngWriteQueue::write(Job& job) {
   std::string error;
-  if (compression_ == kBuiltInEncoderLevel) {
-    try {
-      write_png_rgb(job.path, job.rgb, job.width, job.height);
-    } catch (const Error& e) {
-      error = e.what();
-    }
-  } else {
-    cv::Mat rgb(job.height, job.width, CV_8UC3, job.rgb.data());
-    cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-    // Run-length matching suits rendered frames (large flat areas): on 300 x 180 frames it
-    // encodes a little faster than zlib's default strategy and some 15% smaller.
-    const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, compression_,
-                                  cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE};
-    bool ok = false;
-    std::string why;
-    try {
-      ok = cv::imwrite(job.path, bgr, params);
-    } catch (const cv::Exception& e) {
-      why = std::string(": ") + e.what();
-    }
-    if (!ok) error = job.path + ": cannot write the PNG" + why;
+  try {
+    write_png_rgb(job.path, job.rgb, job.width, job.height, compression_);
+  } catch (const Error& e) {
+    error = e.what();
   }
   if (!error.empty()) {
     std::lock_guard lock(mutex_);

@@ -16,16 +16,12 @@
 
 namespace e2e::data {
 
-inline constexpr int kBuiltInEncoderLevel = 1;
-
 class PngWriteQueue {
  public:
   struct Group;
 
-  // threads >= 1; compression 0..9. Level kBuiltInEncoderLevel (1, the campaigns' default)
-  // writes with the built-in encoder of png_encoder.hpp (about 2.5 times faster than libpng at
-  // zlib level 1 on rendered frames, files as small); the other levels go through OpenCV's
-  // libpng at that zlib level.
+  // threads >= 1; compression 0..9, png_encoder.hpp's levels (1, kDefaultPngLevel, the
+  // campaigns' default, is the fastest).
   PngWriteQueue(int threads, int compression, std::size_t max_pending);
   ~PngWriteQueue();
   PngWriteQueue(const PngWriteQueue&) = delete;

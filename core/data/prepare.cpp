@@ -8,11 +8,11 @@
 
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/data/augmentation.hpp"
 #include "core/data/json_text.hpp"
 #include "core/data/recording_stats.hpp"
 #include "core/data/training_index.hpp"
-#include "core/map/seeded_random.hpp"
 
 namespace e2e::data {
 namespace {
@@ -29,7 +29,7 @@ enum Purpose : std::uint64_t {
 };
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
-  map::SeededRandom r(h ^ (v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2)));
+  SeededRandom r(h ^ (v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2)));
   return r.next();
 }
 
@@ -74,7 +74,7 @@ void validate(const PrepareOptions& o) {
 std::vector<bool> split_episodes(std::size_t n, const PrepareOptions& o) {
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  map::SeededRandom r(mix(o.seed, kSplit));
+  SeededRandom r(mix(o.seed, kSplit));
   for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[r.index(i)]);
   std::size_t train =
       static_cast<std::size_t>(std::llround(o.train_share * static_cast<double>(n)));

@@ -23,8 +23,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/agents/model_inputs.hpp"
 #include "core/data/recording.hpp"
+#include "core/nn/model/driving_inputs.hpp"
 
 namespace e2e::data {
 
@@ -53,7 +53,7 @@ struct PrepareOptions {
   // The red-light input counts a red light within this many metres of its stop line
   // (model_inputs.hpp; the paper's ~12 m); 0: anywhere on the route ahead (up to 60 m), as sets
   // made before. Stored in set.json; the trainer puts it into the model's spec.
-  double red_light_horizon_m = agents::kPaperRedLightHorizonM;
+  double red_light_horizon_m = nn::kPaperRedLightHorizonM;
   // Balance per camera sample on its shifted label (as sets made before) instead of per
   // observation on the expert's label.
   bool per_camera_balance = false;

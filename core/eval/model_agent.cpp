@@ -35,24 +35,16 @@ std::unique_ptr<ModelAgent> ModelAgent::from_checkpoint(const std::string& path,
 }
 
 void ModelAgent::reset(const world::World& world, std::uint64_t) {
-  if (!renderer_ || town_ != &world.network() || town_name_ != world.config().town) {
-    renderer_.reset();
-    render::RendererOptions options;
-    options.cameras = {camera_};
-    renderer_ = std::make_unique<render::Renderer>(world.network(), world.scene(), options);
-    town_ = &world.network();
-    town_name_ = world.config().town;
-  }
-  renderer_->set_weather(world.weather());
+  env::CameraSettings settings;
+  settings.rig = {camera_};
+  cameras_.sync(world, settings);
   driver_.reset();
   seen_ = false;
 }
 
 world::VehicleControl ModelAgent::act(const world::World& world) {
-  if (!renderer_) fail(ErrorCode::kBadState, "model agent: act() before reset()");
-  world.snapshot(snapshot_);
-  const std::span<std::uint8_t> image(image_);
-  renderer_->render(snapshot_, std::span<const std::span<std::uint8_t>>(&image, 1));
+  if (!cameras_.enabled()) fail(ErrorCode::kBadState, "model agent: act() before reset()");
+  cameras_.render(world, image_);
   seen_ = true;
   return driver_.drive(image_, world.measurements());
 }

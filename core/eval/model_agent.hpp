@@ -8,10 +8,9 @@
 #include <vector>
 
 #include "core/agents/model_driver.hpp"
+#include "core/env/cameras.hpp"
 #include "core/eval/driving_agent.hpp"
 #include "core/render/camera_rig.hpp"
-#include "core/render/renderer.hpp"
-#include "core/world/world_snapshot.hpp"
 
 namespace e2e::eval {
 
@@ -27,8 +26,8 @@ class ModelAgent final : public DrivingAgent {
   static std::unique_ptr<ModelAgent> from_checkpoint(const std::string& path,
                                                      const agents::ModelDriverOptions& options);
 
-  // Builds the renderer for the world's town on first use (and again for another town), sets the
-  // episode's weather and clears the driver's frame history.
+  // Makes its camera render the world's town (built on first use and again for another town) in
+  // the episode's weather, and clears the driver's frame history.
   void reset(const world::World& world, std::uint64_t seed) override;
   world::VehicleControl act(const world::World& world) override;
   CameraFrame camera() const override;
@@ -38,12 +37,7 @@ class ModelAgent final : public DrivingAgent {
  private:
   agents::ModelDriver driver_;
   render::CameraSpec camera_;
-  std::unique_ptr<render::Renderer> renderer_;
-  // The town renderer_ was built for: the world's network and its name (a network address alone
-  // could be reused by another world's town).
-  const map::RoadNetwork* town_ = nullptr;
-  std::string town_name_;
-  world::WorldSnapshot snapshot_;
+  env::Cameras cameras_;
   std::vector<std::uint8_t> image_;
   bool seen_ = false;  // image_ holds a frame of this episode
 };

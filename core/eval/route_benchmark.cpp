@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/base/error.hpp"
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/world/leaderboard_score.hpp"
 #include "core/world/weather.hpp"
 
@@ -96,7 +96,7 @@ RunResult drive_run(const BenchmarkConfig& config, int index, DrivingAgent& agen
 }  // namespace
 
 std::uint64_t run_seed(std::uint64_t base, int index) {
-  map::SeededRandom r(base ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(index + 1)));
+  SeededRandom r(base ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(index + 1)));
   return r.next();
 }
 

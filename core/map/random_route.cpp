@@ -5,8 +5,8 @@
 #include <unordered_set>
 
 #include "core/base/error.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/map/route_moves.hpp"
-#include "core/map/seeded_random.hpp"
 
 namespace e2e::map {
 

@@ -4,7 +4,7 @@
 #include <limits>
 #include <map>
 
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/map/town_build_parts.hpp"
 #include "core/map/town_junction_builder.hpp"
 #include "core/map/town_speed_zones.hpp"

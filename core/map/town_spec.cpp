@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 
 namespace e2e::map {
 

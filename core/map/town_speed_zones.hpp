@@ -2,8 +2,8 @@
 // Speed zones of a generated town.
 #include <cstddef>
 
+#include "core/base/seeded_random.hpp"
 #include "core/map/odr_model.hpp"
-#include "core/map/seeded_random.hpp"
 #include "core/map/town_build_parts.hpp"
 #include "core/map/town_spec.hpp"
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/map/town_spec.hpp"
 
 namespace e2e::map {

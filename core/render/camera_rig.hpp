@@ -28,6 +28,7 @@ struct CameraSpec {
   int width = 300, height = 180;
   // Depth range. The last quarter before far_m fades into the haze; beyond it nothing is drawn.
   double near_m = 0.25, far_m = 160.0;
+  bool operator==(const CameraSpec&) const = default;
 };
 
 // The paper's rig: left, centre and right cameras 2.0 m forward, 1.4 m up, 1 m apart, looking

@@ -2,14 +2,14 @@
 
 #include <cmath>
 
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 
 namespace e2e::render {
 
 std::vector<std::uint8_t> make_sky_noise() {
   constexpr int n = kSkyNoiseSize;
   std::vector<float> sum(static_cast<std::size_t>(n * n), 0.0f);
-  map::SeededRandom random(0xC10D5ull);
+  SeededRandom random(0xC10D5ull);
   float total = 0;
   // Octaves of lattice noise whose periods divide the image, so it tiles.
   for (int period = 32, octave = 0; period >= 4; period /= 2, ++octave) {

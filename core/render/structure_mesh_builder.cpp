@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/render/scene_mesh_parts.hpp"
 #include "core/render/tree_placement.hpp"
 
@@ -43,7 +43,7 @@ void add_extrusion(const world::Extrusion& e, std::uint64_t seed, std::size_t in
                    TiledMeshBuilder& out) {
   if (e.outline.size() < 3 || e.height <= 0) return;
   const bool building = e.kind == world::SceneKind::kBuilding;
-  map::SeededRandom random(seed ^ (0xFACADEull + 0x9E3779B97F4A7C15ull * index));
+  SeededRandom random(seed ^ (0xFACADEull + 0x9E3779B97F4A7C15ull * index));
   const double bay = random.uniform(2.8, 4.2);
   const double storey = random.uniform(3.0, 3.6);
   const Surface wall_surface = building ? facade_surface(e.material) : Surface::kMatte;

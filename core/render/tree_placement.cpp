@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 
 namespace e2e::render {
 
@@ -59,7 +59,7 @@ std::vector<Tree> place_trees(const map::RoadNetwork& network, const world::Stat
     if (lane.type != map::odr::LaneType::kSidewalk || lane.junction >= 0 || lane.length < 8) {
       continue;
     }
-    map::SeededRandom random(scene.seed ^ (0x7BEE5ull * (static_cast<std::uint64_t>(lane.id) + 1)));
+    SeededRandom random(scene.seed ^ (0x7BEE5ull * (static_cast<std::uint64_t>(lane.id) + 1)));
     for (double d = random.uniform(3.0, 9.0); d < lane.length - 2.0;
          d += random.uniform(9.0, 16.0)) {
       const map::LanePoint lp = network.lane_point(lane.id, d);

@@ -1,7 +1,7 @@
 #include "core/train/model_batch.hpp"
 
-#include "core/agents/model_inputs.hpp"
 #include "core/base/error.hpp"
+#include "core/nn/model/driving_inputs.hpp"
 
 namespace e2e::train {
 
@@ -16,9 +16,9 @@ void check_model_fits(const nn::Model& model, const data::TrainingSet& set) {
           name + " takes images of " + std::to_string(s.image_h) + "x" + std::to_string(s.image_w) +
               "x" + std::to_string(s.image_c) + ", the images of " + what + " are " +
               std::to_string(set.height) + "x" + std::to_string(set.width) + "x3");
-  require(s.features_per_step() == agents::kModelFeatures,
+  require(s.features_per_step() == nn::kModelFeatures,
           name + " takes " + std::to_string(s.features_per_step()) +
-              " vector inputs per step; training feeds " + std::to_string(agents::kModelFeatures) +
+              " vector inputs per step; training feeds " + std::to_string(nn::kModelFeatures) +
               " (measurements 3: speed, speed limit, red light; hlc 4: a one-hot)");
   require(model.outputs() == data::kTargets,
           name + " has " + std::to_string(model.outputs()) + " outputs; the targets are " +
@@ -40,10 +40,10 @@ namespace {
 
 // The seven inputs of each of the batch's first n steps (or frames).
 void fill_features(const data::Batch& batch, std::size_t n, std::vector<float>& features) {
-  features.resize(n * agents::kModelFeatures);
+  features.resize(n * nn::kModelFeatures);
   for (std::size_t k = 0; k < n; ++k)
-    agents::model_features(batch.measurements.data() + k * data::kMeasurementsPerStep, batch.hlc[k],
-                           features.data() + k * agents::kModelFeatures);
+    nn::model_features(batch.measurements.data() + k * data::kMeasurementsPerStep, batch.hlc[k],
+                       features.data() + k * nn::kModelFeatures);
 }
 
 }  // namespace

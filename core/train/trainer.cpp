@@ -14,7 +14,7 @@
 #include "core/data/training_index.hpp"
 #include "core/data/training_set.hpp"
 #include "core/nn/io/checkpoint.hpp"
-#include "core/nn/io/crc32.hpp"
+#include "core/base/checksum.hpp"
 #include "core/nn/model/model.hpp"
 #include "core/nn/tensor/random.hpp"
 #include "core/train/history_csv.hpp"
@@ -59,7 +59,7 @@ std::string number_text(double v) {
 // A warm start's checkpoint by its contents (so a moved file still resumes).
 std::string init_identity(const std::string& path) {
   char crc[16];
-  std::snprintf(crc, sizeof crc, "%08x", nn::crc32(read_file(path)));
+  std::snprintf(crc, sizeof crc, "%08x", crc32(read_file(path)));
   return std::string("checkpoint crc32 ") + crc;
 }
 
@@ -96,7 +96,7 @@ std::map<std::string, std::string> run_identity(const TrainConfig& c, const nn::
   const std::string_view file =
       model.spec().sequence > 1 ? data::kSequencesFile : data::kSamplesFile;
   char crc[16];
-  std::snprintf(crc, sizeof crc, "%08x", nn::crc32(read_file(set.dir + "/" + std::string(file))));
+  std::snprintf(crc, sizeof crc, "%08x", crc32(read_file(set.dir + "/" + std::string(file))));
   std::map<std::string, std::string> identity{{"set_index", std::string(file) + " crc32 " + crc},
                                               {"model", nn::format_model_spec(model.spec())},
                                               {"batch", std::to_string(c.batch_size)},
@@ -108,6 +108,7 @@ std::map<std::string, std::string> run_identity(const TrainConfig& c, const nn::
   // Only warm starts name it: the runs made before resume as they were.
   if (!c.init_from.empty()) identity["init_from"] = init_identity(c.init_from);
   if (!c.init_from.empty() && c.init_all) identity["init_all"] = "1";
+  if (c.freeze_features) identity["freeze_features"] = "1";
   if (c.shared_frames && model.spec().sequence > 1) identity["shared_frames"] = "runs of 8";
   return identity;
 }
@@ -205,6 +206,7 @@ void Run::open_or_resume() {
   mo.adam.learning_rate = c_.learning_rate;
   mo.clip_norm = c_.clip_norm;
   model_ = std::make_unique<nn::Model>(spec, mo);
+  model_->set_features_frozen(c_.freeze_features);
   check_model_fits(*model_, *set_);
   const std::string kind = spec.sequence > 1 ? "sequences" : "samples";
   const std::int64_t train_items = split_items(*set_, *model_, true);

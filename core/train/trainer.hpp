@@ -36,6 +36,10 @@ struct TrainConfig {
   // With init_from: every parameter of the same name and shape takes the checkpoint's weights,
   // not only the convolutional ones (a fine-tune of a whole trained model: DAgger's rounds).
   bool init_all = false;
+  // Train the head only: the feature extractor (nn::Model::set_features_frozen: the layers before
+  // the first concat, dense or lstm) keeps the weights it starts with (a warm start's, with
+  // init_from), and no step runs its backward pass.
+  bool freeze_features = false;
   // CNN-LSTM training on runs of neighbouring windows, each distinct frame through the
   // convolutional layers once (data/batch_reader.hpp), and validation on shared frames with
   // every window's own augmentation (the plain pass's loss). The default: on a 10-episode subset

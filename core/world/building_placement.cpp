@@ -57,7 +57,7 @@ bool clear_of_roads(const map::RoadNetwork& network, const Footprint& f) {
   return true;
 }
 
-void style(map::SeededRandom& random, double height, Extrusion& e) {
+void style(SeededRandom& random, double height, Extrusion& e) {
   static constexpr Rgb kBricks[] = {{150, 75, 55}, {125, 60, 45}, {170, 100, 70}, {110, 85, 70}};
   static constexpr Rgb kPlasters[] = {
       {225, 215, 190}, {200, 200, 195}, {235, 225, 210}, {190, 170, 140}, {210, 190, 170}};
@@ -89,8 +89,8 @@ Extrusion to_extrusion(const Footprint& f, double height) {
   return e;
 }
 
-void line_road_edge(const map::RoadNetwork& network, const map::Lane& lane,
-                    map::SeededRandom& random, std::vector<Footprint>& placed, StaticScene& scene) {
+void line_road_edge(const map::RoadNetwork& network, const map::Lane& lane, SeededRandom& random,
+                    std::vector<Footprint>& placed, StaticScene& scene) {
   double d = random.uniform(0.0, 4.0);
   while (d < lane.length) {
     const double half_w = 0.5 * random.uniform(8.0, 20.0);
@@ -123,7 +123,7 @@ void line_road_edge(const map::RoadNetwork& network, const map::Lane& lane,
 
 }  // namespace
 
-void add_buildings(const map::RoadNetwork& network, map::SeededRandom& random, StaticScene& scene) {
+void add_buildings(const map::RoadNetwork& network, SeededRandom& random, StaticScene& scene) {
   std::vector<Footprint> placed;
   for (const map::Lane& lane : network.lanes()) {
     // Outermost lanes outside junctions: nothing lies to their right on the same road.

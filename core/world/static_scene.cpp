@@ -37,7 +37,7 @@ StaticScene build_static_scene(const map::RoadNetwork& network, std::uint64_t se
   add_lane_surfaces(network, scene);
   add_street_furniture(network, options, scene);
   if (options.buildings) {
-    map::SeededRandom random(seed ^ 0x5EED0B11D1E5ull);
+    SeededRandom random(seed ^ 0x5EED0B11D1E5ull);
     add_buildings(network, random, scene);
   }
   return scene;

@@ -1,7 +1,7 @@
 #pragma once
 // The builders of StaticScene, one file per part, run in this order by build_static_scene.
+#include "core/base/seeded_random.hpp"
 #include "core/map/road_network.hpp"
-#include "core/map/seeded_random.hpp"
 #include "core/world/static_scene.hpp"
 
 namespace e2e::world {
@@ -12,7 +12,7 @@ void add_lane_surfaces(const map::RoadNetwork& network, StaticScene& scene);
 void add_street_furniture(const map::RoadNetwork& network, const StaticSceneOptions& options,
                           StaticScene& scene);
 // Buildings behind the outermost lanes of every road (building_placement.cpp).
-void add_buildings(const map::RoadNetwork& network, map::SeededRandom& random, StaticScene& scene);
+void add_buildings(const map::RoadNetwork& network, SeededRandom& random, StaticScene& scene);
 
 // True when a point lies on a lane of `set`, or closer than `clearance` to one's border.
 bool near_lane(const map::RoadNetwork& network, double x, double y, double clearance,

@@ -34,7 +34,7 @@ Traffic::Traffic(const map::RoadNetwork& network, const JunctionConflicts& confl
       holders_(network.lanes().size(), 0) {}
 
 void Traffic::reset(std::uint64_t seed, const TrafficOptions& options, const EgoPresence& ego) {
-  random_ = map::SeededRandom(seed ^ 0x7AFF1C0000000001ull);
+  random_ = SeededRandom(seed ^ 0x7AFF1C0000000001ull);
   options_ = options;
   vehicles_.clear();
   vehicles_.reserve(static_cast<std::size_t>(std::max(options.vehicles, 0)));

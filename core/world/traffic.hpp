@@ -15,8 +15,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/base/seeded_random.hpp"
 #include "core/map/road_network.hpp"
-#include "core/map/seeded_random.hpp"
 #include "core/world/idm.hpp"
 #include "core/world/junction_conflicts.hpp"
 #include "core/world/lane_table.hpp"
@@ -109,7 +109,7 @@ class Traffic {
   const map::RoadNetwork& network_;
   const JunctionConflicts& conflicts_;
   const LaneTable& lanes_;
-  map::SeededRandom random_{0};
+  SeededRandom random_{0};
   TrafficOptions options_;
   std::vector<TrafficVehicle> vehicles_;
   std::vector<std::vector<Occupant>> occupancy_;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/base/error.hpp"
-#include "core/map/seeded_random.hpp"
+#include "core/base/seeded_random.hpp"
 
 namespace e2e::world {
 
@@ -120,7 +120,7 @@ TrafficLightController::TrafficLightController(const map::RoadNetwork& network,
 }
 
 void TrafficLightController::reset(std::uint64_t seed) {
-  map::SeededRandom random(seed ^ 0x11647500C0DEull);
+  SeededRandom random(seed ^ 0x11647500C0DEull);
   const double slot = timing_.green_s + timing_.yellow_s + timing_.all_red_s;
   for (Group& g : groups_) {
     g.offset = random.uniform(0.0, slot * static_cast<double>(g.phases.size()));

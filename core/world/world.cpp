@@ -7,9 +7,9 @@
 #include <string>
 
 #include "core/base/error.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/map/default_route.hpp"
 #include "core/map/random_route.hpp"
-#include "core/map/seeded_random.hpp"
 #include "core/map/town_catalog.hpp"
 #include "core/world/leaderboard_score.hpp"
 #include "core/world/static_scene_parts.hpp"
@@ -112,7 +112,7 @@ map::Route World::make_route(const EpisodeConfig& config) const {
 }
 
 void World::place_ego(std::uint64_t seed) {
-  map::SeededRandom random(seed ^ 0x2EC0FE7ull);
+  SeededRandom random(seed ^ 0x2EC0FE7ull);
   const map::RoutePoint start = route().start();
   const map::RouteSegment& first = route().segments().front();
   const double width = network().lane_point(first.lane, first.begin).width;

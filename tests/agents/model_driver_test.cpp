@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/agents/model_driver.hpp"
-#include "core/agents/model_inputs.hpp"
 #include "core/base/error.hpp"
+#include "core/nn/model/driving_inputs.hpp"
 #include "core/nn/model/model.hpp"
 
 namespace e2e::agents {
@@ -59,10 +59,10 @@ world::Measurements measurements(int k) {
 
 std::vector<float> step_inputs(int k) {
   const world::Measurements m = measurements(k);
-  float meas[kModelMeasurements];
-  model_measurements(m.speed_kmh, m.speed_limit_kmh, m.light == world::LightState::kRed, meas);
-  std::vector<float> f(kModelFeatures);
-  model_features(meas, static_cast<std::int32_t>(m.command), f.data());
+  float meas[nn::kModelMeasurements];
+  nn::model_measurements(m.speed_kmh, m.speed_limit_kmh, m.light == world::LightState::kRed, meas);
+  std::vector<float> f(nn::kModelFeatures);
+  nn::model_features(meas, static_cast<std::int32_t>(m.command), f.data());
   return f;
 }
 
@@ -190,11 +190,11 @@ TEST(ModelDriver, SingleFrameModelUsesTheCurrentFrameOnly) {
 
 // The red-light input within the spec's horizon only, as the trainer gave it (model_inputs.hpp).
 TEST(ModelDriver, RedLightCountsWithinTheSpecsHorizonOnly) {
-  EXPECT_TRUE(red_light_input(true, 30, 0));  // no horizon: any red on the route
-  EXPECT_TRUE(red_light_input(true, 11.9, 12));
-  EXPECT_FALSE(red_light_input(true, 12.1, 12));
-  EXPECT_FALSE(red_light_input(true, -1, 12));  // unknown distance
-  EXPECT_FALSE(red_light_input(false, 3, 12));
+  EXPECT_TRUE(nn::red_light_input(true, 30, 0));  // no horizon: any red on the route
+  EXPECT_TRUE(nn::red_light_input(true, 11.9, 12));
+  EXPECT_FALSE(nn::red_light_input(true, 12.1, 12));
+  EXPECT_FALSE(nn::red_light_input(true, -1, 12));  // unknown distance
+  EXPECT_FALSE(nn::red_light_input(false, 3, 12));
 
   const std::string spec = std::string(kTinySequenceModel)
                                .replace(std::string(kTinySequenceModel).find("sequence 5"), 10,

@@ -1,6 +1,6 @@
-// The recorder's own PNG encoder: every image decodes (with OpenCV's libpng) to exactly what was
-// encoded, for flat, gradient, noisy and odd-sized images; the checksums are the standard ones;
-// flat areas compress; a file that cannot be written is an error naming it.
+// The recorder's PNG encoder: every image decodes (with OpenCV's libpng) to exactly what was
+// encoded, for flat, gradient, noisy and odd-sized images and at every level; flat areas
+// compress; a file that cannot be written is an error naming it.
 #include "core/data/png_encoder.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "core/base/error.hpp"
-#include "core/data/deflate_encoder.hpp"
 #include "core/data/recording.hpp"
 #include "tests/dataset/synthetic_recording.hpp"
 
@@ -75,22 +74,32 @@ TEST(PngEncoder, RenderedLookingFramesCompress) {
   EXPECT_LT(bytes, 300u * 180 * 3 / 4);
 }
 
-TEST(PngEncoder, ChecksumsAreTheStandardOnes) {
-  const std::string digits = "123456789";
-  const auto* d = reinterpret_cast<const std::uint8_t*>(digits.data());
-  EXPECT_EQ(crc32(0, d, digits.size()), 0xCBF43926u);
-  EXPECT_EQ(crc32(crc32(0, d, 4), d + 4, 5), 0xCBF43926u);  // continued
-  const std::string wiki = "Wikipedia";
-  EXPECT_EQ(adler32(reinterpret_cast<const std::uint8_t*>(wiki.data()), wiki.size()), 0x11E60398u);
-  // Longer than one 5552-byte stretch and than the 16-byte blocks: against the plain sum.
-  std::vector<std::uint8_t> data(20011);
-  for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>(i * 7 + 3);
-  std::uint32_t a = 1, b = 0;
-  for (std::uint8_t v : data) {
-    a = (a + v) % 65521;
-    b = (b + a) % 65521;
+TEST(PngEncoder, EveryLevelIsLosslessAndHigherLevelsAreNotLarger) {
+  const cv::Mat img = scene_like(300, 180);
+  const std::span<const std::uint8_t> rgb(img.data, img.total() * 3);
+  std::vector<std::size_t> sizes;
+  for (int level = 0; level <= 9; ++level) {
+    std::vector<std::uint8_t> file;
+    encode_png_rgb(rgb, 300, 180, file, level);
+    const cv::Mat bgr = cv::imdecode(file, cv::IMREAD_COLOR);
+    ASSERT_FALSE(bgr.empty()) << "level " << level;
+    cv::Mat back;
+    cv::cvtColor(bgr, back, cv::COLOR_BGR2RGB);
+    EXPECT_EQ(cv::norm(back, img, cv::NORM_INF), 0.0) << "level " << level;
+    sizes.push_back(file.size());
   }
-  EXPECT_EQ(adler32(data.data(), data.size()), (b << 16) | a);
+  EXPECT_GT(sizes[0], 300u * 180 * 3);  // stored
+  EXPECT_LE(sizes[9], sizes[1]);
+  std::vector<std::uint8_t> file;
+  for (int bad : {-1, 10}) {
+    try {
+      encode_png_rgb(rgb, 300, 180, file, bad);
+      ADD_FAILURE() << "level " << bad << " was taken";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kInvalidArg);
+      EXPECT_NE(std::string(e.what()).find("0..9"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(PngEncoder, WrittenFilesAreWholePngsAndUnwritableOnesNameThePath) {

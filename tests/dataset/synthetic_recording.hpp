@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "core/base/atomic_file.hpp"
+#include "core/base/seeded_random.hpp"
 #include "core/data/episode_meta.hpp"
 #include "core/data/log_row.hpp"
 #include "core/data/recording_layout.hpp"
-#include "core/map/seeded_random.hpp"
 #include "core/render/camera_rig.hpp"
 
 namespace e2e::data::testing {
@@ -45,7 +45,7 @@ inline std::string fresh_dir(const std::string& name) {
 
 inline std::string write_synthetic_recording(const std::string& dir,
                                              const SyntheticOptions& o = {}) {
-  map::SeededRandom r(o.seed);
+  SeededRandom r(o.seed);
   std::vector<render::CameraSpec> cams = render::paper_camera_rig();
   for (auto& c : cams) {
     c.width = o.width;

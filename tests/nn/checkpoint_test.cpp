@@ -10,7 +10,7 @@
 
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
-#include "core/nn/io/crc32.hpp"
+#include "core/base/checksum.hpp"
 #include "tests/nn/model_test_support.hpp"
 #include "tests/nn/tiny_models.hpp"
 

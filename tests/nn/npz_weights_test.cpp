@@ -1,5 +1,5 @@
-// .npz export and import: our own archives round-trip, NumPy's are read, and compressed,
-// incomplete or mismatched archives are refused with a message.
+// .npz export and import: our own archives round-trip, NumPy's are read (numpy.savez and
+// savez_compressed), and damaged, incomplete or mismatched archives are refused with a message.
 #include "core/nn/io/npz_weights.hpp"
 
 #include <gtest/gtest.h>
@@ -83,13 +83,32 @@ TEST(NpzWeights, ReadsWhatNumpyWrites) {
   }
 }
 
-TEST(NpzWeights, CompressedArchiveIsRefusedWithAdvice) {
-  Model m(resolve_model_spec(kTinyCnn), ModelOptions{});
+// tiny_cnn_compressed.npz is the same arrays through numpy.savez_compressed (deflated entries).
+TEST(NpzWeights, ReadsWhatNumpySavesCompressed) {
+  Model plain(resolve_model_spec(kTinyCnn), ModelOptions{});
+  import_npz(plain, data_path("tiny_cnn_numpy.npz"));
+  Model packed(resolve_model_spec(kTinyCnn), ModelOptions{});
+  import_npz(packed, data_path("tiny_cnn_compressed.npz"));
+  EXPECT_EQ(values_of(packed), values_of(plain));
+}
+
+TEST(NpzWeights, ADamagedDeflatedEntryIsAFormatErrorNamingIt) {
+  const std::string bytes = read_file(data_path("tiny_cnn_compressed.npz"));
+  const std::vector<ZipEntry> entries = decode_zip(bytes, "packed");
+  ASSERT_FALSE(entries.empty());
+  // Flip bytes inside the first entry's deflate stream (after its 30-byte local header and name).
+  std::string damaged = bytes;
+  const std::size_t at = 30 + entries[0].name.size() + 8;
+  for (std::size_t i = at; i < at + 16 && i < damaged.size(); ++i)
+    damaged[i] = static_cast<char>(~damaged[i]);
   try {
-    import_npz(m, data_path("tiny_cnn_compressed.npz"));
-    FAIL();
+    decode_zip(damaged, "damaged.npz");
+    FAIL() << "a damaged stream was read";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("savez_compressed"), std::string::npos) << e.what();
+    EXPECT_EQ(e.code(), ErrorCode::kFormat);
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("damaged.npz"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(entries[0].name), std::string::npos) << msg;
   }
 }
 

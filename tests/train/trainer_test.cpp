@@ -343,6 +343,46 @@ TEST(Trainer, AFineTuneTakesEveryWeightOfTheCheckpoint) {
   EXPECT_THROW(train_model(again), Error);
 }
 
+// --freeze-features: the head trains, the convolutional layers keep the warm start's weights,
+// and a resume must say it again.
+TEST(Trainer, FrozenFeaturesKeepTheWarmStartsConvolutions) {
+  const std::string base = fresh_dir("base"), frozen = fresh_dir("frozen");
+  TrainConfig c = tiny_config(base);
+  c.epochs = 1;
+  train_model(c);
+  TrainConfig f = tiny_config(frozen);
+  f.epochs = 1;
+  f.seed = 3;
+  f.init_from = base + "/best.e2e";
+  f.freeze_features = true;
+  train_model(f);
+  nn::ModelOptions mo;
+  const auto from = nn::load_checkpoint(base + "/best.e2e", mo);
+  const auto tuned = nn::load_checkpoint(frozen + "/last.e2e", mo);
+  int convs = 0, moved = 0;
+  for (std::size_t p = 0; p < from->parameters().infos().size(); ++p) {
+    const nn::ParameterInfo& info = from->parameters().infos()[p];
+    const int i = static_cast<int>(p);
+    const bool conv = info.name.rfind("conv", 0) == 0;
+    bool same = true;
+    for (std::size_t k = 0; k < info.size; ++k)
+      same = same && tuned->parameters().value(i)[k] == from->parameters().value(i)[k];
+    if (conv) {
+      ++convs;
+      EXPECT_TRUE(same) << info.name << " trained though frozen";
+    } else if (!same) {
+      ++moved;
+    }
+  }
+  EXPECT_GT(convs, 0);
+  EXPECT_GT(moved, 0) << "the head did not train";
+  TrainConfig again = f;
+  again.resume = true;
+  again.epochs = 2;
+  again.freeze_features = false;
+  EXPECT_THROW(train_model(again), Error);
+}
+
 // A fine-tune cancelled before its first epoch was committed starts again from the checkpoint's
 // weights when resumed (it started from fresh ones), so it ends as an uninterrupted one.
 TEST(Trainer, AWarmStartCancelledInItsFirstEpochResumesFromTheCheckpoint) {

@@ -27,8 +27,8 @@ typedef struct e2e_collect_params {
   const char* out;          /* the recording folder (required) */
   int32_t jobs;             /* parallel workers; 0 (default): all cores */
   int32_t png_threads;      /* PNG encoders; 0 (default): as many as jobs */
-  int32_t png_compression;  /* 1 (default): the built-in encoder (fastest, files as small as
-                               zlib level 1); 0, 2..9: libpng at that zlib level */
+  int32_t png_compression;  /* deflate level of the PNG files (libdeflate): 0 stored, 1 (default)
+                               fastest .. 9 smallest */
   int32_t shadow_map_size;  /* -1 (default): the renderer's; 0: no shadows */
   e2e_progress_fn progress; /* optional; stage "collect", done/total in observations */
   void* progress_user;

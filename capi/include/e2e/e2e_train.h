@@ -52,6 +52,9 @@ typedef struct e2e_train_params {
                             read them from there (the same batches; docs/TRAIN.md) */
   int32_t init_all;      /* default 0; 1: with init_from, every parameter of the same name and
                             shape starts from the checkpoint (a fine-tune: DAgger's rounds) */
+  int32_t freeze_features; /* default 0; 1: the feature extractor (the layers before the first
+                              concat, dense or lstm) keeps its starting weights (init_from's)
+                              and only the head trains */
 } e2e_train_params_t;
 
 typedef struct e2e_train_result {

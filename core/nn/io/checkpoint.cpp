@@ -7,7 +7,7 @@
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
 #include "core/nn/io/byte_io.hpp"
-#include "core/nn/io/crc32.hpp"
+#include "core/base/checksum.hpp"
 
 namespace e2e::nn {
 namespace {

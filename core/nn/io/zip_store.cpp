@@ -2,16 +2,39 @@
 
 #include <limits>
 
+#include <libdeflate.h>
+
+#include "core/base/checksum.hpp"
 #include "core/base/error.hpp"
 #include "core/nn/io/byte_io.hpp"
-#include "core/nn/io/crc32.hpp"
 
 namespace e2e::nn {
 namespace {
 
 constexpr std::uint32_t kLocalSig = 0x04034b50, kCentralSig = 0x02014b50, kEndSig = 0x06054b50;
 constexpr std::uint16_t kVersion = 20;                       // 2.0: stored entries, no zip64
+constexpr std::uint16_t kStored = 0, kDeflated = 8;          // compression methods
 constexpr std::uint16_t kDosDate = (0 << 9) | (1 << 5) | 1;  // 1980-01-01: reproducible bytes
+
+// A deflated entry's bytes, which must inflate to exactly `size` bytes (libdeflate).
+std::string inflate_entry(std::string_view packed, std::size_t size, const std::string& source,
+                          const std::string& name) {
+  struct Decompressor {
+    libdeflate_decompressor* d = libdeflate_alloc_decompressor();
+    ~Decompressor() {
+      if (d) libdeflate_free_decompressor(d);
+    }
+  } inflater;
+  if (inflater.d == nullptr) fail(ErrorCode::kOutOfMemory, "zip: cannot make a decompressor");
+  std::string out(size, '\0');
+  std::size_t got = 0;
+  const libdeflate_result r = libdeflate_deflate_decompress(
+      inflater.d, packed.data(), packed.size(), out.data(), out.size(), &got);
+  if (r != LIBDEFLATE_SUCCESS || got != size)
+    fail(ErrorCode::kFormat, source + ": entry '" + name +
+                                 "' does not inflate to its recorded size: the archive is corrupt");
+  return out;
+}
 
 }  // namespace
 
@@ -96,8 +119,8 @@ std::vector<ZipEntry> decode_zip(std::string_view bytes, const std::string& sour
     r.u16("time");
     r.u16("date");
     const std::uint32_t crc = r.u32("crc");
-    std::uint64_t size = r.u32("compressed size");
-    r.u32("size");
+    std::uint64_t packed = r.u32("compressed size");
+    std::uint64_t size = r.u32("size");
     const std::uint16_t name_len = r.u16("name length");
     const std::uint16_t extra_len = r.u16("extra length");
     const std::uint16_t comment_len = r.u16("comment length");
@@ -116,18 +139,17 @@ std::vector<ZipEntry> decode_zip(std::string_view bytes, const std::string& sour
         extra.bytes(len, "extra field");
         continue;
       }
-      if (size == 0xFFFFFFFFu) {
-        extra.u64("zip64 size");
-        size = extra.u64("zip64 compressed size");
-      }
+      // Only the fields that hold 0xFFFFFFFF are there, in this order.
+      if (size == 0xFFFFFFFFu) size = extra.u64("zip64 size");
+      if (packed == 0xFFFFFFFFu) packed = extra.u64("zip64 compressed size");
       if (offset == 0xFFFFFFFFu) offset = extra.u64("zip64 offset");
       break;
     }
-    if (method != 0)
-      fail(ErrorCode::kFormat, source + ": entry '" + e.name + "' is compressed (method " +
+    if (method != kStored && method != kDeflated)
+      fail(ErrorCode::kFormat, source + ": entry '" + e.name + "' uses compression method " +
                                    std::to_string(method) +
-                                   "); only stored entries are read: save with numpy.savez, "
-                                   "not numpy.savez_compressed");
+                                   "; only stored (numpy.savez) and deflated "
+                                   "(numpy.savez_compressed) entries are read");
     if (flags & 1u) fail(ErrorCode::kFormat, source + ": entry '" + e.name + "' is encrypted");
     const std::size_t resume = r.offset();
     r.seek(static_cast<std::size_t>(offset));
@@ -136,7 +158,13 @@ std::vector<ZipEntry> decode_zip(std::string_view bytes, const std::string& sour
     r.seek(static_cast<std::size_t>(offset) + 26);
     const std::uint16_t local_name = r.u16("name length"), local_extra = r.u16("extra length");
     r.bytes(local_name + static_cast<std::size_t>(local_extra), "an entry header");
-    e.data = std::string(r.bytes(static_cast<std::size_t>(size), "entry '" + e.name + "'"));
+    const std::string_view stored = r.bytes(
+        static_cast<std::size_t>(method == kStored ? size : packed), "entry '" + e.name + "'");
+    if (method == kStored) {
+      e.data = std::string(stored);
+    } else {
+      e.data = inflate_entry(stored, static_cast<std::size_t>(size), source, e.name);
+    }
     if (crc32(e.data) != crc)
       fail(ErrorCode::kFormat, source + ": entry '" + e.name +
                                    "' fails its CRC: the archive is "

@@ -1,6 +1,7 @@
 #pragma once
-// The subset of the zip format that .npz files use: stored (uncompressed) entries, as written
-// by numpy.savez. Compressed entries (numpy.savez_compressed) are refused with a message.
+// The subset of the zip format that .npz files use. Written: stored (uncompressed) entries, as
+// numpy.savez writes them. Read: stored entries and deflated ones (numpy.savez_compressed),
+// inflated by libdeflate; zip64 sizes and offsets.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,7 +14,8 @@ struct ZipEntry {
 };
 
 std::string encode_zip(const std::vector<ZipEntry>& entries);
-// Error(kFormat) naming `source` for a damaged archive, a compressed entry or a CRC mismatch.
+// Error(kFormat) naming `source` for a damaged archive, another compression method, an
+// encrypted entry or a CRC mismatch.
 std::vector<ZipEntry> decode_zip(std::string_view bytes, const std::string& source);
 
 }  // namespace e2e::nn

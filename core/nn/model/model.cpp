@@ -250,7 +250,7 @@ void Model::add_flops(std::size_t k, bool backward) {
   const double flops = 2.0 * layers_[k]->multiply_adds(layer_data_[k].rows);
   if (!backward)
     profile_[k].forward_flops += flops;
-  else if (layers_[k]->has_parameters())
+  else if (trains(k))
     profile_[k].backward_flops += flops * (needs_input_grad_[k] ? 2 : 1);
   else if (needs_input_grad_[k])
     profile_[k].backward_flops += flops;
@@ -291,7 +291,17 @@ void Model::run_forward(const RunContext& ctx) {
 }
 
 bool Model::runs_backward(std::size_t i) const {
-  return layers_[i]->has_parameters() || needs_input_grad_[i];
+  return trains(i) || needs_input_grad_[i];
+}
+
+void Model::set_features_frozen(bool frozen) {
+  features_frozen_ = frozen;
+  plan_gradients();
+  // Frozen weights get no gradient: clear what an earlier step left, so that clipping's norm and
+  // Adam see zeros there.
+  const std::size_t first_trained =
+      features_end_ < param_begin_.size() ? param_begin_[features_end_] : params_.count();
+  if (frozen) std::fill(params_.grads(), params_.grads() + first_trained, 0.0f);
 }
 
 // The runs of the last forward(), back to front.
@@ -440,7 +450,11 @@ double Model::timed_gradients(int samples, const float* targets, Forward&& forwa
 void Model::apply_gradients() {
   const auto t = std::chrono::steady_clock::now();
   last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
-  adam_.step(options_.adam, params_.values(), params_.grads());
+  const std::size_t first =
+      !features_frozen_ ? 0
+      : features_end_ < param_begin_.size() ? param_begin_[features_end_]
+                                            : params_.count();
+  adam_.step(options_.adam, params_.values(), params_.grads(), first);
   params_.mark_changed();
   step_times_.optimizer_s = seconds_since(t);
 }

@@ -115,6 +115,15 @@ class Model {
                            std::size_t target_count);
   double evaluate_loss(const SharedBatchView& in, const float* targets, std::size_t target_count);
 
+  // Freezing the feature extractor (the layers before the first concat, dense or lstm: the
+  // convolutional part of the paper's models) keeps its weights as they are in training steps:
+  // their backward pass is not run and Adam leaves them (and their moments) alone, so a step
+  // costs the head's backward only. Off by default; not saved in checkpoints.
+  void set_features_frozen(bool frozen);
+  bool features_frozen() const noexcept { return features_frozen_; }
+  // Layers [0, feature_layers()) are the feature extractor.
+  std::size_t feature_layers() const noexcept { return features_end_; }
+
   ParameterSet& parameters() noexcept { return params_; }
   const ParameterSet& parameters() const noexcept { return params_; }
   Adam& optimizer() noexcept { return adam_; }
@@ -136,6 +145,10 @@ class Model {
 
  private:
   void build_layers();
+  void plan_gradients();
+  bool trains(std::size_t layer) const {
+    return layers_[layer]->has_parameters() && !(features_frozen_ && layer < features_end_);
+  }
   void check_batch(const BatchView& in) const;
   void check_targets(int samples, const float* targets, std::size_t count) const;
   void ensure_capacity(int samples);
@@ -166,6 +179,9 @@ class Model {
   std::vector<std::unique_ptr<Layer>> layers_;
   std::vector<bool> needs_input_grad_;
   std::size_t head_ = 0;  // the first layer that consumes a sequence (the lstm), or layers_.size()
+  std::size_t features_end_ = 0;          // the first layer after the feature extractor
+  std::vector<std::size_t> param_begin_;  // each layer's first parameter in the flat block
+  bool features_frozen_ = false;
   ParameterSet params_;
   Adam adam_;
   std::vector<float> loss_weights_;

@@ -43,6 +43,11 @@ void Model::build_layers() {
   for (std::size_t at = 0; at < spec_.layers.size(); ++at) {
     const LayerSpec& l = spec_.layers[at];
     std::unique_ptr<Layer> layer;
+    // The feature extractor ends where the vector inputs or the first dense or lstm come in.
+    if (features_end_ == 0 && (l.kind == LayerKind::kConcat || l.kind == LayerKind::kDense ||
+                               l.kind == LayerKind::kLstm))
+      features_end_ = layers_.size();
+    param_begin_.push_back(params_.count());
     try {
       switch (l.kind) {
         case LayerKind::kCrop: {
@@ -113,10 +118,17 @@ void Model::build_layers() {
   if (!spec_.outputs.empty() && static_cast<int>(spec_.outputs.size()) != d.c)
     spec_error(last, "output names " + std::to_string(spec_.outputs.size()) +
                          " values but the last layer gives " + std::to_string(d.c));
+  if (features_end_ == 0) features_end_ = layers_.size();
+  plan_gradients();
+}
+
+// Which layers pass a gradient back: those after a layer that trains.
+void Model::plan_gradients() {
+  needs_input_grad_.clear();
   bool trainable_before = false;
-  for (const auto& layer : layers_) {
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
     needs_input_grad_.push_back(trainable_before);
-    trainable_before = trainable_before || layer->has_parameters();
+    trainable_before = trainable_before || trains(i);
   }
 }
 

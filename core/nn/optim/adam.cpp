@@ -10,7 +10,7 @@ void Adam::reset(std::size_t count) {
   steps_ = 0;
 }
 
-void Adam::step(const AdamConfig& c, float* values, const float* grads) {
+void Adam::step(const AdamConfig& c, float* values, const float* grads, std::size_t first) {
   ++steps_;
   const double t = static_cast<double>(steps_);
   const float lr_t = static_cast<float>(c.learning_rate * std::sqrt(1.0 - std::pow(c.beta2, t)) /
@@ -22,7 +22,7 @@ void Adam::step(const AdamConfig& c, float* values, const float* grads) {
   float* m = m_.data();
   float* v = v_.data();
   const std::size_t n = m_.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = first; i < n; ++i) {
     const float g = grads[i];
     m[i] = b1 * m[i] + one_b1 * g;
     v[i] = b2 * v[i] + one_b2 * g * g;

@@ -22,7 +22,9 @@ class Adam {
  public:
   // Forgets all moments; `count` is the number of parameters.
   void reset(std::size_t count);
-  void step(const AdamConfig& config, float* values, const float* grads);
+  // One step on every parameter from `first` on (those before it, and their moments, are left
+  // as they are: a frozen part of the model).
+  void step(const AdamConfig& config, float* values, const float* grads, std::size_t first = 0);
 
   std::uint64_t steps() const noexcept { return steps_; }
   void set_steps(std::uint64_t steps) noexcept { steps_ = steps; }

@@ -35,8 +35,8 @@ def register(sub):
     p.add_argument('--route-length', type=float, default=0.0, metavar='M',
                    help='random route length in metres (0: fitted to --episode-frames)')
     p.add_argument('--png-compression', type=int, default=1, metavar='L',
-                   help='1 (default): the built-in encoder, fastest; 0, 2..9: libpng at that '
-                   'zlib level')
+                   help='deflate level of the PNG files: 0 stored, 1 (default) fastest .. 9 '
+                   'smallest')
     p.add_argument('--smooth-stops', action='store_true',
                    help="the expert's smooth stops of old (brake below the driver's 0.4) instead "
                         'of decisive ones')

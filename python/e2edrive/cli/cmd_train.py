@@ -48,6 +48,10 @@ def register(sub):
     p.add_argument('--init-all', action='store_true',
                    help='with --init-from: every layer of the same name and shape starts from '
                         'the checkpoint (a fine-tune), not only the convolutional ones')
+    p.add_argument('--freeze-features', action='store_true',
+                   help='train the head only: the convolutional feature extractor keeps its '
+                        'starting weights (with --init-from, the checkpoint\'s) and its backward '
+                        'pass is skipped')
     p.add_argument('--shared-frames', action=argparse.BooleanOptionalAction, default=True,
                    help='cnn_lstm: train on runs of neighbouring windows, each distinct frame '
                         'through the convolutions once (about 3x fewer CNN passes; the '
@@ -108,7 +112,7 @@ def run(args):
                        resume=args.resume, patience=args.patience, learning_rate=args.lr,
                        clip_norm=args.clip_norm, max_batches=args.max_batches,
                        init_from=args.init_from, init_all=args.init_all,
-                       shared_frames=args.shared_frames,
+                       freeze_features=args.freeze_features, shared_frames=args.shared_frames,
                        pixel_cache=args.pixel_cache, progress=bar,
                        on_epoch=on_epoch)
     finally:

@@ -5,7 +5,7 @@
 // both build them here, so what a model learns on is what it is given when it drives.
 #include <cstdint>
 
-namespace e2e::agents {
+namespace e2e::nn {
 
 inline constexpr int kModelMeasurements = 3;
 inline constexpr int kModelHlcs = 4;
@@ -38,4 +38,4 @@ inline void model_features(const float* measurements, std::int32_t hlc, float* o
   out[kModelMeasurements + ((hlc >= 0 && hlc < kModelHlcs) ? hlc : 0)] = 1.0f;
 }
 
-}  // namespace e2e::agents
+}  // namespace e2e::nn

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace e2e::map {
+namespace e2e {
 
 class SeededRandom {
  public:
@@ -28,4 +28,4 @@ class SeededRandom {
   std::uint64_t state_;
 };
 
-}  // namespace e2e::map
+}  // namespace e2e
