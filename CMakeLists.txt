@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(e2edrive VERSION 0.1.0 LANGUAGES C CXX)
+project(e2edrive VERSION 0.2.0 LANGUAGES C CXX)
 
 # Release by default: the engine is judged by its speed, and tests run against the same build.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

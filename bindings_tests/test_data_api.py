@@ -77,7 +77,7 @@ def test_stats_size_query_then_short_buffer(tmp_path):
     p = _defaults(_capi.DatasetParams, 'e2e_dataset_default_params')
     p.batch_size = 4
     ds = C.c_void_p()
-    check(lib.e2e_dataset_open(set_dir.encode(), C.byref(p), C.byref(ds)))
+    check(lib.e2e_dataset_create(set_dir.encode(), C.byref(p), C.byref(ds)))
     try:
         images = (C.c_uint8 * 10)()
         floats = (C.c_float * 100)()
@@ -89,10 +89,10 @@ def test_stats_size_query_then_short_buffer(tmp_path):
     finally:
         lib.e2e_dataset_destroy(ds)
     p.split = b'test'
-    assert lib.e2e_dataset_open(set_dir.encode(), C.byref(p), C.byref(ds)) == -1
+    assert lib.e2e_dataset_create(set_dir.encode(), C.byref(p), C.byref(ds)) == -1
     p.split = b'val'
     with pytest.raises(E2EError) as e:
-        check(lib.e2e_dataset_open(set_dir.encode(), C.byref(p), C.byref(ds)))
+        check(lib.e2e_dataset_create(set_dir.encode(), C.byref(p), C.byref(ds)))
     assert 'val split has no samples' in str(e.value)
 
 

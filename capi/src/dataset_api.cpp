@@ -51,8 +51,13 @@ E2E_DEFINE_DEFAULT_PARAMS(e2e_dataset_default_params, e2e_dataset_params_t,
                           default_dataset_params())
 
 E2E_API e2e_status_t e2e_dataset_open(const char* set_dir, const e2e_dataset_params_t* params,
-                                      e2e_dataset_t** out) {
-  return api_call("e2e_dataset_open", [&] {
+                                      e2e_dataset_t** out) {  // the ABI 1 name
+  return e2e_dataset_create(set_dir, params, out);
+}
+
+E2E_API e2e_status_t e2e_dataset_create(const char* set_dir, const e2e_dataset_params_t* params,
+                                        e2e_dataset_t** out) {
+  return api_call("e2e_dataset_create", [&] {
     require_arg(set_dir, "set_dir");
     require_arg(out, "out");
     *out = nullptr;

@@ -166,10 +166,10 @@ E2E_API e2e_status_t e2e_map_export_xodr(const e2e_map_t* map, const char* path)
 
 namespace {
 
-e2e_draw_params_t default_draw_params() {
+e2e_map_draw_params_t default_draw_params() {
   const e2e::map::DrawOptions d;
-  e2e_draw_params_t v{};
-  v.struct_size = sizeof(e2e_draw_params_t);
+  e2e_map_draw_params_t v{};
+  v.struct_size = sizeof(e2e_map_draw_params_t);
   v.pixels_per_m = d.pixels_per_m;
   v.show_lights = d.show_lights;
   v.show_signs = d.show_signs;
@@ -178,10 +178,18 @@ e2e_draw_params_t default_draw_params() {
 
 }  // namespace
 
-E2E_DEFINE_DEFAULT_PARAMS(e2e_draw_default_params, e2e_draw_params_t, default_draw_params())
+E2E_DEFINE_DEFAULT_PARAMS(e2e_map_draw_default_params, e2e_map_draw_params_t, default_draw_params())
+
+// ABI 1 names.
+E2E_API e2e_status_t(e2e_draw_default_params)(e2e_draw_params_t* params) {
+  return e2e_map_draw_default_params_sized(params, sizeof(e2e_map_draw_params_t));
+}
+E2E_API e2e_status_t e2e_draw_default_params_sized(e2e_draw_params_t* params, size_t size) {
+  return e2e_map_draw_default_params_sized(params, size);
+}
 
 E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* route,
-                                      const e2e_draw_params_t* params, const char* path) {
+                                      const e2e_map_draw_params_t* params, const char* path) {
   return api_call("e2e_map_draw_png", [&] {
     require_arg(map, "map");
     require_arg(path, "path");
@@ -189,7 +197,7 @@ E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* r
     if (params) {
       // Only the caller's struct_size bytes are its own; the rest are the defaults.
       require_params(params, "params");
-      e2e_draw_params_t v = default_draw_params();
+      e2e_map_draw_params_t v = default_draw_params();
       std::memcpy(&v, params, params->struct_size);
       require_finite(v.pixels_per_m, "params.pixels_per_m");
       o.pixels_per_m = v.pixels_per_m;
@@ -310,10 +318,10 @@ E2E_API e2e_status_t e2e_route_polyline(const e2e_route_t* route, double step_m,
 
 namespace {
 
-e2e_follower_params_t default_follower_params() {
+e2e_route_follower_params_t default_follower_params() {
   const e2e::map::FollowerParams d;
-  e2e_follower_params_t v{};
-  v.struct_size = sizeof(e2e_follower_params_t);
+  e2e_route_follower_params_t v{};
+  v.struct_size = sizeof(e2e_route_follower_params_t);
   v.command_distance_m = d.command_distance_m;
   v.max_deviation_m = d.max_deviation_m;
   return v;
@@ -321,11 +329,19 @@ e2e_follower_params_t default_follower_params() {
 
 }  // namespace
 
-E2E_DEFINE_DEFAULT_PARAMS(e2e_follower_default_params, e2e_follower_params_t,
+E2E_DEFINE_DEFAULT_PARAMS(e2e_route_follower_default_params, e2e_route_follower_params_t,
                           default_follower_params())
 
+// ABI 1 names.
+E2E_API e2e_status_t(e2e_follower_default_params)(e2e_follower_params_t* params) {
+  return e2e_route_follower_default_params_sized(params, sizeof(e2e_route_follower_params_t));
+}
+E2E_API e2e_status_t e2e_follower_default_params_sized(e2e_follower_params_t* params, size_t size) {
+  return e2e_route_follower_default_params_sized(params, size);
+}
+
 E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
-                                               const e2e_follower_params_t* params,
+                                               const e2e_route_follower_params_t* params,
                                                e2e_route_follower_t** out) {
   return api_call("e2e_route_follower_create", [&] {
     require_arg(route, "route");
@@ -335,7 +351,7 @@ E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
     if (params) {
       // Only the caller's struct_size bytes are its own; the rest are the defaults.
       require_params(params, "params");
-      e2e_follower_params_t v = default_follower_params();
+      e2e_route_follower_params_t v = default_follower_params();
       std::memcpy(&v, params, params->struct_size);
       require_finite(v.command_distance_m, "params.command_distance_m");
       require_finite(v.max_deviation_m, "params.max_deviation_m");

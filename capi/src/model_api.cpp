@@ -104,7 +104,11 @@ E2E_API e2e_status_t e2e_model_destroy(e2e_model_t* model) {
   return api_call("e2e_model_destroy", [&] { delete model; });
 }
 
-E2E_API const char* e2e_nn_isa_name(void) {
+E2E_API const char* e2e_nn_isa_name(void) {  // the ABI 1 name
+  return e2e_model_isa_name();
+}
+
+E2E_API const char* e2e_model_isa_name(void) {
   try {
     return e2e::nn::isa_name(e2e::nn::active_isa()).data();
   } catch (...) {

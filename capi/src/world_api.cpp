@@ -155,8 +155,14 @@ E2E_API e2e_status_t e2e_world_observation(const e2e_world_t* world, float* buf,
   });
 }
 
-E2E_API e2e_status_t e2e_observation_bounds(float* low, float* high, size_t cap, size_t* needed) {
-  return api_call("e2e_observation_bounds", [&] {
+E2E_API e2e_status_t e2e_observation_bounds(float* low, float* high, size_t cap,
+                                            size_t* needed) {  // the ABI 1 name
+  return e2e_world_observation_bounds(low, high, cap, needed);
+}
+
+E2E_API e2e_status_t e2e_world_observation_bounds(float* low, float* high, size_t cap,
+                                                  size_t* needed) {
+  return api_call("e2e_world_observation_bounds", [&] {
     if (needed) *needed = E2E_OBS_SIZE;
     if (low == nullptr && high == nullptr) {
       if (needed == nullptr) fail(ErrorCode::kInvalidArg, "low, high and needed are all NULL");
@@ -284,8 +290,12 @@ E2E_API e2e_status_t e2e_world_state_hash(const e2e_world_t* world, uint64_t* ou
   });
 }
 
-E2E_API e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out) {
-  return api_call("e2e_seed_next", [&] {
+E2E_API e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out) {  // the ABI 1 name
+  return e2e_world_next_seed(seed, out);
+}
+
+E2E_API e2e_status_t e2e_world_next_seed(uint64_t seed, uint64_t* out) {
+  return api_call("e2e_world_next_seed", [&] {
     require_arg(out, "out");
     *out = e2e::env::next_episode_seed(seed);
   });

@@ -22,7 +22,7 @@ def __getattr__(name):
 
 def nn_isa():
     """The instruction set the network kernels run on here: 'avx512', 'avx2' or 'portable'."""
-    return _load().e2e_nn_isa_name().decode()
+    return _load().e2e_model_isa_name().decode()
 
 
 def cpu_name():
@@ -39,5 +39,5 @@ def cpu_name():
 
 
 def version():
-    """The engine's version string, e.g. '0.1.0'."""
+    """The engine's version string, e.g. '0.2.0'."""
     return _load().e2e_version_string().decode()

@@ -40,7 +40,7 @@ def declare(lib):
     # e2e_status_t e2e_last_result(char* buf, size_t cap, size_t* needed);
     _fn(lib, 'e2e_last_result', c_status, C.c_char_p, C.c_size_t, C.POINTER(C.c_size_t))
     _fn(lib, 'e2e_version_string', C.c_char_p)          # const char* e2e_version_string(void);
-    _fn(lib, 'e2e_nn_isa_name', C.c_char_p)             # const char* e2e_nn_isa_name(void);
+    _fn(lib, 'e2e_model_isa_name', C.c_char_p)             # const char* e2e_model_isa_name(void);
     _fn(lib, 'e2e_abi_version', C.c_uint32)             # uint32_t e2e_abi_version(void);
     # ---- map (e2e_map.h) ----
     _declare_map(lib)
@@ -76,7 +76,7 @@ class Location(C.Structure):
 
 
 class DrawParams(C.Structure):
-    # typedef struct e2e_draw_params {...} e2e_draw_params_t;
+    # typedef struct e2e_map_draw_params {...} e2e_map_draw_params_t;
     _fields_ = [('struct_size', C.c_uint32), ('pixels_per_m', C.c_double),
                 ('show_lights', C.c_int32), ('show_signs', C.c_int32)]
 
@@ -88,7 +88,7 @@ class Maneuver(C.Structure):
 
 
 class FollowerParams(C.Structure):
-    # typedef struct e2e_follower_params {...} e2e_follower_params_t;
+    # typedef struct e2e_route_follower_params {...} e2e_route_follower_params_t;
     _fields_ = [('struct_size', C.c_uint32), ('command_distance_m', C.c_double),
                 ('max_deviation_m', C.c_double)]
 
@@ -119,9 +119,9 @@ def _declare_map(lib):
     _fn(lib, 'e2e_map_road_id', c_status, VP, C.c_int32, C.c_char_p, S, P(S))
     # e2e_status_t e2e_map_export_xodr(const e2e_map_t* map, const char* path);
     _fn(lib, 'e2e_map_export_xodr', c_status, VP, C.c_char_p)
-    # e2e_status_t e2e_draw_default_params(e2e_draw_params_t* params);
-    _fn_defaults(lib, 'e2e_draw_default_params', DrawParams)
-    # e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* route, const e2e_draw_params_t* params, const char* path);
+    # e2e_status_t e2e_map_draw_default_params(e2e_map_draw_params_t* params);
+    _fn_defaults(lib, 'e2e_map_draw_default_params', DrawParams)
+    # e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* route, const e2e_map_draw_params_t* params, const char* path);
     _fn(lib, 'e2e_map_draw_png', c_status, VP, VP, P(DrawParams), C.c_char_p)
     # e2e_status_t e2e_route_plan(const e2e_map_t* map, double x0, double y0, double yaw0, double x1, double y1, e2e_route_t** out);
     _fn(lib, 'e2e_route_plan', c_status, VP, D, D, D, D, D, P(VP))
@@ -139,9 +139,9 @@ def _declare_map(lib):
     _fn(lib, 'e2e_route_start', c_status, VP, P(D), P(D), P(D))
     # e2e_status_t e2e_route_polyline(const e2e_route_t* route, double step_m, double* buf, size_t cap_points, size_t* n_points);
     _fn(lib, 'e2e_route_polyline', c_status, VP, D, P(D), S, P(S))
-    # e2e_status_t e2e_follower_default_params(e2e_follower_params_t* params);
-    _fn_defaults(lib, 'e2e_follower_default_params', FollowerParams)
-    # e2e_status_t e2e_route_follower_create(const e2e_route_t* route, const e2e_follower_params_t* params, e2e_route_follower_t** out);
+    # e2e_status_t e2e_route_follower_default_params(e2e_route_follower_params_t* params);
+    _fn_defaults(lib, 'e2e_route_follower_default_params', FollowerParams)
+    # e2e_status_t e2e_route_follower_create(const e2e_route_t* route, const e2e_route_follower_params_t* params, e2e_route_follower_t** out);
     _fn(lib, 'e2e_route_follower_create', c_status, VP, P(FollowerParams), P(VP))
     # e2e_status_t e2e_route_follower_destroy(e2e_route_follower_t* follower);
     _fn(lib, 'e2e_route_follower_destroy', c_status, VP)
@@ -332,8 +332,8 @@ def _declare_world(lib):
     _fn(lib, 'e2e_world_get_measurements', c_status, VP, P(Measurements))
     # e2e_status_t e2e_world_observation(const e2e_world_t* world, float* buf, size_t cap, size_t* needed);
     _fn(lib, 'e2e_world_observation', c_status, VP, P(F), S, P(S))
-    # e2e_status_t e2e_observation_bounds(float* low, float* high, size_t cap, size_t* needed);
-    _fn(lib, 'e2e_observation_bounds', c_status, P(F), P(F), S, P(S))
+    # e2e_status_t e2e_world_observation_bounds(float* low, float* high, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_world_observation_bounds', c_status, P(F), P(F), S, P(S))
     # const char* e2e_episode_status_name(int32_t status);
     _fn(lib, 'e2e_episode_status_name', C.c_char_p, C.c_int32)
     # e2e_status_t e2e_world_get_status(const e2e_world_t* world, e2e_world_status_t* out);
@@ -361,8 +361,8 @@ def _declare_world(lib):
     _fn_defaults(lib, 'e2e_step_many_default_params', StepManyParams)
     # e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_control_t* controls, size_t n, const e2e_step_many_params_t* params);
     _fn(lib, 'e2e_world_step_many', c_status, P(VP), VP, S, P(StepManyParams))
-    # e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out);
-    _fn(lib, 'e2e_seed_next', c_status, C.c_uint64, P(C.c_uint64))
+    # e2e_status_t e2e_world_next_seed(uint64_t seed, uint64_t* out);
+    _fn(lib, 'e2e_world_next_seed', c_status, C.c_uint64, P(C.c_uint64))
 
 
 # ---- render (e2e_render.h) ----
@@ -523,9 +523,9 @@ def _declare_data(lib):
     _fn(lib, 'e2e_prepare_run', c_status, CP, P(PrepareParams), CP, S, P(S))
     # e2e_status_t e2e_dataset_default_params(e2e_dataset_params_t* params);
     _fn_defaults(lib, 'e2e_dataset_default_params', DatasetParams)
-    # e2e_status_t e2e_dataset_open(const char* set_dir, const e2e_dataset_params_t* params,
+    # e2e_status_t e2e_dataset_create(const char* set_dir, const e2e_dataset_params_t* params,
     #                               e2e_dataset_t** out);
-    _fn(lib, 'e2e_dataset_open', c_status, CP, P(DatasetParams), P(VP))
+    _fn(lib, 'e2e_dataset_create', c_status, CP, P(DatasetParams), P(VP))
     # e2e_status_t e2e_dataset_destroy(e2e_dataset_t* dataset);
     _fn(lib, 'e2e_dataset_destroy', c_status, VP)
     # e2e_status_t e2e_dataset_get_info(const e2e_dataset_t* dataset, e2e_dataset_info_t* out);

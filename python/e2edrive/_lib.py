@@ -2,7 +2,7 @@
 import ctypes
 import os
 
-ABI_VERSION = 1  # must equal E2E_ABI_VERSION in capi/include/e2e/e2e_base.h
+ABI_VERSION = 2  # must equal E2E_ABI_VERSION in capi/include/e2e/e2e_base.h
 
 _here = os.path.dirname(os.path.abspath(__file__))
 _repo = os.path.normpath(os.path.join(_here, '..', '..'))

@@ -173,7 +173,7 @@ class Dataset(Handle):
         p.shuffle, p.seed = int(bool(shuffle)), int(seed) & 0xFFFFFFFFFFFFFFFF
         p.threads, p.prefetch, p.skip_bad = int(threads), int(prefetch), int(bool(skip_bad))
         ptr = C.c_void_p()
-        check(lib.e2e_dataset_open(str(set_dir).encode(), C.byref(p), C.byref(ptr)))
+        check(lib.e2e_dataset_create(str(set_dir).encode(), C.byref(p), C.byref(ptr)))
         super().__init__(ptr)
         info = self._info()
         self.items, self.steps = info.items, info.steps

@@ -48,7 +48,7 @@ def observation_bounds():
     low = np.zeros(OBS_SIZE, dtype=np.float32)
     high = np.zeros(OBS_SIZE, dtype=np.float32)
     fp = C.POINTER(C.c_float)
-    check(load().e2e_observation_bounds(low.ctypes.data_as(fp), high.ctypes.data_as(fp), OBS_SIZE,
+    check(load().e2e_world_observation_bounds(low.ctypes.data_as(fp), high.ctypes.data_as(fp), OBS_SIZE,
                                         None))
     return low, high
 

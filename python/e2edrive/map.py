@@ -94,7 +94,7 @@ class Map(Handle):
     def draw(self, path, route=None, pixels_per_m=None):
         """Draws the map top-down to a PNG, with an optional Route overlaid."""
         p = _struct(_capi.DrawParams)
-        check(self._lib.e2e_draw_default_params(C.byref(p)))
+        check(self._lib.e2e_map_draw_default_params(C.byref(p)))
         if pixels_per_m is not None:
             p.pixels_per_m = float(pixels_per_m)
         check(self._lib.e2e_map_draw_png(self, route, C.byref(p), str(path).encode()))
@@ -172,7 +172,7 @@ class RouteFollower(Handle):
         from ._lib import load
         lib = load()
         p = _struct(_capi.FollowerParams)
-        check(lib.e2e_follower_default_params(C.byref(p)))
+        check(lib.e2e_route_follower_default_params(C.byref(p)))
         if command_distance_m is not None:
             p.command_distance_m = float(command_distance_m)
         if max_deviation_m is not None:

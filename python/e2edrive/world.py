@@ -54,7 +54,7 @@ def infraction_names():
 def next_seed(seed):
     """The seed a reset without one uses after `seed` (SplitMix64, as the engine's auto-reset)."""
     out = C.c_uint64()
-    check(load().e2e_seed_next(int(seed) & 0xFFFFFFFFFFFFFFFF, C.byref(out)))
+    check(load().e2e_world_next_seed(int(seed) & 0xFFFFFFFFFFFFFFFF, C.byref(out)))
     return out.value
 
 

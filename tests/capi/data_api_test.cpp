@@ -80,7 +80,7 @@ TEST(DataApi, CallersOfTheOlderStructsStillOpenAndReadASet) {
   p.struct_size = offsetof(e2e_dataset_params_t, skip_bad);  // before skip_bad was added
   p.batch_size = 4;
   e2e_dataset_t* ds = nullptr;
-  ASSERT_EQ(e2e_dataset_open(prepared().set.c_str(), &p, &ds), E2E_OK) << e2e_last_error();
+  ASSERT_EQ(e2e_dataset_create(prepared().set.c_str(), &p, &ds), E2E_OK) << e2e_last_error();
   e2e_dataset_info_t info;
   info.struct_size = offsetof(e2e_dataset_info_t, skipped_items);
   info.skipped_items = -7;  // beyond the caller's struct: left alone
@@ -131,12 +131,12 @@ TEST(DataApi, SkipBadCountsAnImageGoneAfterPrepareWhereWithoutItTheFileIsNamed) 
   e2e_dataset_t* ds = nullptr;
   e2e_dataset_info_t info;
   info.struct_size = sizeof(info);
-  ASSERT_EQ(e2e_dataset_open(set.c_str(), &p, &ds), E2E_OK) << e2e_last_error();
+  ASSERT_EQ(e2e_dataset_create(set.c_str(), &p, &ds), E2E_OK) << e2e_last_error();
   ASSERT_EQ(e2e_dataset_get_info(ds, &info), E2E_OK);
   EXPECT_EQ(e2e_dataset_destroy(ds), E2E_OK);
   // The whole split in one batch: the bad image is met in the first.
   p.batch_size = static_cast<int32_t>(info.items);
-  ASSERT_EQ(e2e_dataset_open(set.c_str(), &p, &ds), E2E_OK) << e2e_last_error();
+  ASSERT_EQ(e2e_dataset_create(set.c_str(), &p, &ds), E2E_OK) << e2e_last_error();
   ASSERT_EQ(e2e_dataset_get_info(ds, &info), E2E_OK);
   {
     Buffers b(info);
@@ -149,7 +149,7 @@ TEST(DataApi, SkipBadCountsAnImageGoneAfterPrepareWhereWithoutItTheFileIsNamed) 
 
   p.skip_bad = 1;
   p.batch_size = 8;
-  ASSERT_EQ(e2e_dataset_open(set.c_str(), &p, &ds), E2E_OK) << e2e_last_error();
+  ASSERT_EQ(e2e_dataset_create(set.c_str(), &p, &ds), E2E_OK) << e2e_last_error();
   ASSERT_EQ(e2e_dataset_get_info(ds, &info), E2E_OK);
   EXPECT_EQ(info.skipped_items, 0);
   EXPECT_EQ(info.skipped_at_open, 0);

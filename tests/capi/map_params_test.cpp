@@ -15,7 +15,7 @@
 namespace {
 
 struct Padded {
-  e2e_follower_params_t params;
+  e2e_route_follower_params_t params;
   double beyond[4];
 };
 
@@ -27,14 +27,14 @@ TEST(MapParams, AnOlderFollowerStructReadsOnlyItsOwnFields) {
   // A caller whose struct ends before max_deviation_m, with NaN where that field would be.
   Padded p;
   std::memset(&p, 0, sizeof(p));
-  ASSERT_EQ(e2e_follower_default_params(&p.params), E2E_OK);
-  p.params.struct_size = offsetof(e2e_follower_params_t, max_deviation_m);
+  ASSERT_EQ(e2e_route_follower_default_params(&p.params), E2E_OK);
+  p.params.struct_size = offsetof(e2e_route_follower_params_t, max_deviation_m);
   p.params.max_deviation_m = std::numeric_limits<double>::quiet_NaN();
   e2e_route_follower_t* follower = nullptr;
   EXPECT_EQ(e2e_route_follower_create(route, &p.params, &follower), E2E_OK) << e2e_last_error();
   EXPECT_EQ(e2e_route_follower_destroy(follower), E2E_OK);
   // The whole struct with the NaN is an error naming the field.
-  p.params.struct_size = sizeof(e2e_follower_params_t);
+  p.params.struct_size = sizeof(e2e_route_follower_params_t);
   EXPECT_EQ(e2e_route_follower_create(route, &p.params, &follower), E2E_ERR_INVALID_ARG);
   EXPECT_NE(std::string(e2e_last_error()).find("max_deviation_m"), std::string::npos);
   EXPECT_EQ(e2e_route_destroy(route), E2E_OK);
@@ -44,8 +44,8 @@ TEST(MapParams, AnOlderFollowerStructReadsOnlyItsOwnFields) {
 TEST(MapParams, AnOlderDrawStructReadsOnlyItsOwnFields) {
   e2e_map_t* map = nullptr;
   ASSERT_EQ(e2e_map_load("town2", &map), E2E_OK) << e2e_last_error();
-  e2e_draw_params_t d;
-  ASSERT_EQ(e2e_draw_default_params(&d), E2E_OK);
+  e2e_map_draw_params_t d;
+  ASSERT_EQ(e2e_map_draw_default_params(&d), E2E_OK);
   // Only struct_size is the caller's: pixels_per_m (NaN here) must come from the defaults.
   d.struct_size = sizeof(uint32_t);
   d.pixels_per_m = std::numeric_limits<double>::quiet_NaN();

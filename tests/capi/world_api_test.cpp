@@ -192,7 +192,7 @@ TEST_F(WorldApi, ObservationSizeQueryBoundsAndLayout) {
   EXPECT_EQ(needed, static_cast<size_t>(E2E_OBS_SIZE));
   std::vector<float> obs(E2E_OBS_SIZE), low(E2E_OBS_SIZE), high(E2E_OBS_SIZE);
   EXPECT_EQ(e2e_world_observation(world_, obs.data(), 3, &needed), E2E_ERR_BUFFER_TOO_SMALL);
-  ASSERT_EQ(e2e_observation_bounds(low.data(), high.data(), low.size(), nullptr), E2E_OK);
+  ASSERT_EQ(e2e_world_observation_bounds(low.data(), high.data(), low.size(), nullptr), E2E_OK);
   for (int i = 0; i < 40; ++i) {
     ASSERT_EQ(e2e_world_step_expert(world_, nullptr, nullptr), E2E_OK);
     ASSERT_EQ(e2e_world_observation(world_, obs.data(), obs.size(), nullptr), E2E_OK);
@@ -317,7 +317,7 @@ TEST(WorldApiStepMany, AutoResetAndErrorsNameTheWorld) {
   }
   // Reset with the successor seed: a fresh episode at step 0.
   uint64_t next = 0;
-  ASSERT_EQ(e2e_seed_next(7, &next), E2E_OK);
+  ASSERT_EQ(e2e_world_next_seed(7, &next), E2E_OK);
   EXPECT_NE(next, 7u);
   e2e_measurements_t m;
   m.struct_size = sizeof m;

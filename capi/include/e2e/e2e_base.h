@@ -11,15 +11,23 @@
 #define E2E_API __attribute__((visibility("default")))
 #endif
 
+/* The ABI 1 names that ABI 2 renamed (one prefix per object, one verb per meaning) stay exported,
+ * as aliases of the new names, for the whole of ABI 2; compilers warn where they are used. */
+#if defined(__GNUC__) || defined(__clang__)
+#define E2E_DEPRECATED(new_name) __attribute__((deprecated("renamed " #new_name " in ABI 2")))
+#else
+#define E2E_DEPRECATED(new_name)
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 #define E2E_VERSION_MAJOR 0
-#define E2E_VERSION_MINOR 1
+#define E2E_VERSION_MINOR 2
 #define E2E_VERSION_PATCH 0
 /* Bumped on any change that breaks binary compatibility; front ends refuse a different one. */
-#define E2E_ABI_VERSION 1
+#define E2E_ABI_VERSION 2
 
 /* Structs carry their size (struct_size, first) and only ever grow at the end, so that a caller
  * built against older headers keeps working:

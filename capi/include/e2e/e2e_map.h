@@ -74,19 +74,27 @@ E2E_API e2e_status_t e2e_map_road_id(const e2e_map_t* map, int32_t road_index, c
 /* Writes the map as OpenDRIVE 1.4 (atomically). */
 E2E_API e2e_status_t e2e_map_export_xodr(const e2e_map_t* map, const char* path);
 
-typedef struct e2e_draw_params {
+typedef struct e2e_map_draw_params {
   uint32_t struct_size;
   double pixels_per_m; /* default 4 */
   int32_t show_lights; /* default 1 */
   int32_t show_signs;  /* default 1 */
-} e2e_draw_params_t;
+} e2e_map_draw_params_t;
 
-E2E_API e2e_status_t e2e_draw_default_params(e2e_draw_params_t* params);
-E2E_API e2e_status_t e2e_draw_default_params_sized(e2e_draw_params_t* params, size_t size);
-#define e2e_draw_default_params(params) e2e_draw_default_params_sized((params), sizeof(*(params)))
+E2E_API e2e_status_t e2e_map_draw_default_params(e2e_map_draw_params_t* params);
+E2E_API e2e_status_t e2e_map_draw_default_params_sized(e2e_map_draw_params_t* params, size_t size);
+#define e2e_map_draw_default_params(params) \
+  e2e_map_draw_default_params_sized((params), sizeof(*(params)))
 /* Draws the map top-down to a PNG; route may be NULL. */
 E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* route,
-                                      const e2e_draw_params_t* params, const char* path);
+                                      const e2e_map_draw_params_t* params, const char* path);
+
+/* ABI 1 names (aliases for the whole of ABI 2). */
+typedef e2e_map_draw_params_t e2e_draw_params_t;
+E2E_API E2E_DEPRECATED(e2e_map_draw_default_params) e2e_status_t
+e2e_draw_default_params(e2e_draw_params_t* params);
+E2E_API E2E_DEPRECATED(e2e_map_draw_default_params_sized) e2e_status_t
+e2e_draw_default_params_sized(e2e_draw_params_t* params, size_t size);
 
 /* ---- routes ---- */
 
@@ -121,19 +129,26 @@ E2E_API e2e_status_t e2e_route_start(const e2e_route_t* route, double* x, double
 E2E_API e2e_status_t e2e_route_polyline(const e2e_route_t* route, double step_m, double* buf,
                                         size_t cap_points, size_t* n_points);
 
-typedef struct e2e_follower_params {
+typedef struct e2e_route_follower_params {
   uint32_t struct_size;
   double command_distance_m; /* the junction command becomes active this far before the junction */
   double max_deviation_m;    /* farther than this from the route counts as having left it */
-} e2e_follower_params_t;
+} e2e_route_follower_params_t;
 
-E2E_API e2e_status_t e2e_follower_default_params(e2e_follower_params_t* params);
-E2E_API e2e_status_t e2e_follower_default_params_sized(e2e_follower_params_t* params, size_t size);
-#define e2e_follower_default_params(params) \
-  e2e_follower_default_params_sized((params), sizeof(*(params)))
+E2E_API e2e_status_t e2e_route_follower_default_params(e2e_route_follower_params_t* params);
+E2E_API e2e_status_t e2e_route_follower_default_params_sized(e2e_route_follower_params_t* params,
+                                                             size_t size);
+#define e2e_route_follower_default_params(params) \
+  e2e_route_follower_default_params_sized((params), sizeof(*(params)))
 E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
-                                               const e2e_follower_params_t* params,
+                                               const e2e_route_follower_params_t* params,
                                                e2e_route_follower_t** out);
+/* ABI 1 names (aliases for the whole of ABI 2). */
+typedef e2e_route_follower_params_t e2e_follower_params_t;
+E2E_API E2E_DEPRECATED(e2e_route_follower_default_params) e2e_status_t
+e2e_follower_default_params(e2e_follower_params_t* params);
+E2E_API E2E_DEPRECATED(e2e_route_follower_default_params_sized) e2e_status_t
+e2e_follower_default_params_sized(e2e_follower_params_t* params, size_t size);
 E2E_API e2e_status_t e2e_route_follower_destroy(e2e_route_follower_t* follower);
 
 typedef struct e2e_route_state {

@@ -36,7 +36,9 @@ typedef struct e2e_model_params {
 
 /* The instruction set the float kernels run on in this process: "avx512", "avx2" or "portable"
  * (the best the CPU has, or E2E_NN_ISA). Benchmarks name it beside their figures. */
-E2E_API const char* e2e_nn_isa_name(void);
+E2E_API const char* e2e_model_isa_name(void);
+/* ABI 1 name (an alias for the whole of ABI 2). */
+E2E_API E2E_DEPRECATED(e2e_model_isa_name) const char* e2e_nn_isa_name(void);
 
 E2E_API e2e_status_t e2e_model_default_params(e2e_model_params_t* params);
 E2E_API e2e_status_t e2e_model_default_params_sized(e2e_model_params_t* params, size_t size);

@@ -135,7 +135,7 @@ typedef struct e2e_measurements {
 E2E_API e2e_status_t e2e_world_get_measurements(const e2e_world_t* world, e2e_measurements_t* out);
 
 /* The observation vector for learning: E2E_OBS_SIZE floats, laid out as E2E_OBS_* below, each
- * clipped to [low, high] of e2e_observation_bounds (docs/WORLD.md). */
+ * clipped to [low, high] of e2e_world_observation_bounds (docs/WORLD.md). */
 #define E2E_OBS_SPEED 0              /* speed_kmh / 100 */
 #define E2E_OBS_SPEED_LIMIT 1        /* speed_limit_kmh / 100 */
 #define E2E_OBS_LIGHT 2              /* 4: one-hot none, green, yellow, red */
@@ -162,7 +162,11 @@ E2E_API e2e_status_t e2e_world_get_measurements(const e2e_world_t* world, e2e_me
 E2E_API e2e_status_t e2e_world_observation(const e2e_world_t* world, float* buf, size_t cap,
                                            size_t* needed);
 /* The bounds of every observation entry, low and high (each cap floats; size query: NULL). */
-E2E_API e2e_status_t e2e_observation_bounds(float* low, float* high, size_t cap, size_t* needed);
+E2E_API e2e_status_t e2e_world_observation_bounds(float* low, float* high, size_t cap,
+                                                  size_t* needed);
+/* ABI 1 name (an alias for the whole of ABI 2). */
+E2E_API E2E_DEPRECATED(e2e_world_observation_bounds) e2e_status_t
+e2e_observation_bounds(float* low, float* high, size_t cap, size_t* needed);
 
 typedef enum e2e_episode_status {
   E2E_EPISODE_RUNNING = 0,
@@ -329,7 +333,10 @@ E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_c
                                          size_t n, const e2e_step_many_params_t* params);
 
 /* The seed an auto-reset (and the Python Env's reset() without a seed) uses after `seed`. */
-E2E_API e2e_status_t e2e_seed_next(uint64_t seed, uint64_t* out);
+E2E_API e2e_status_t e2e_world_next_seed(uint64_t seed, uint64_t* out);
+/* ABI 1 name (an alias for the whole of ABI 2). */
+E2E_API E2E_DEPRECATED(e2e_world_next_seed) e2e_status_t e2e_seed_next(uint64_t seed,
+                                                                       uint64_t* out);
 
 #ifdef __cplusplus
 }
