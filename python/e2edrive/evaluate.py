@@ -10,7 +10,7 @@ import os
 
 from . import _capi
 from ._lib import load
-from .atomic import write_text_atomic
+from .atomic import remove_stale_temporaries, write_text_atomic
 from .errors import check
 from .paper_tables import completion_table, failures_table
 from .world import INFRACTION_KINDS, ROUTES, SEVERITIES, infraction_names
@@ -129,8 +129,9 @@ def evaluate(agent='autopilot', town='town2', route='default', runs=10, vehicles
     if video:
         video = os.fspath(video)
         # OpenCV picks the container by the extension: the temporary name keeps .mp4.
-        video_tmp = '%s.tmp.%d.mp4' % (video[:-4] if video.endswith('.mp4') else video,
-                                       os.getpid())
+        stem = video[:-4] if video.endswith('.mp4') else video
+        remove_stale_temporaries(stem)  # what an evaluation killed mid-video left
+        video_tmp = '%s.tmp.%d.mp4' % (stem, os.getpid())
         keep.append(video_tmp.encode())
         p.video_path = keep[-1]
         if video_pixels_per_m is not None:
