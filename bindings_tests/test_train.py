@@ -1,7 +1,7 @@
 """./e2e train / ./e2e test-loss and e2edrive.train / test_loss on a tiny recording (town2, 80
 observations) with a tiny model on the real 180x300 images: the run folder and its files, the JSON
-contracts, a run cancelled mid-epoch and resumed ending with the bytes of an uninterrupted one,
-Ctrl-C on the command line, and bad arguments."""
+contracts, a run cancelled mid-epoch (or killed with SIGKILL at random moments) and resumed ending
+with the bytes of an uninterrupted one, Ctrl-C on the command line, and bad arguments."""
 import json
 import os
 import signal
@@ -192,6 +192,46 @@ def test_ctrl_c_stops_cleanly_and_the_run_resumes(tiny, tmp_path):
     assert r.returncode == 0, r.stderr
     out = json.loads(r.stdout)
     assert out['resumed'] and out['epochs_run'] == 1 and out['epochs_completed'] == done + 1
+
+
+def test_kill_9_at_random_points_then_resume_equals_an_uninterrupted_run(tiny, tmp_path):
+    """SIGKILL (no handler runs) at seeded random moments of `./e2e train`, a resume after each:
+    the run folder is readable after every kill, and the finished run has the bytes of an
+    uninterrupted one."""
+    import random
+    whole, cut = str(tmp_path / 'whole'), str(tmp_path / 'cut')
+    args = ['--data', tiny['set'], '--model', tiny['spec'], '--batch', '16', '--epochs', '3',
+            '--max-batches', '4', '--threads', '2', '--reader-threads', '2', '--seed', '3']
+    r = cli('train', '--out', whole, '--json', *args)
+    assert r.returncode == 0, r.stderr
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, 'python'))
+    rng = random.Random(17)
+    kills = 0
+    for attempt in range(8):
+        cmd = [sys.executable, '-m', 'e2edrive', 'train', '--out', cut, '--json'] + args
+        if os.path.exists(os.path.join(cut, 'train.json')):
+            cmd.append('--resume')
+        p = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True)
+        try:
+            p.wait(timeout=rng.uniform(0.5, 3.0))
+        except subprocess.TimeoutExpired:
+            p.kill()  # SIGKILL
+            kills += 1
+        out, err = p.communicate(timeout=120)
+        if os.path.exists(os.path.join(cut, 'train.json')):  # whole, whatever the moment
+            with open(os.path.join(cut, 'train.json')) as f:
+                json.load(f)
+            read_history(cut)
+        if p.returncode == 0 and json.loads(out)['finished']:
+            break
+    assert kills >= 1, 'no kill landed: the run finished before the first one'
+    assert p.returncode == 0, err
+    for name in ('best.e2e', 'last.e2e', 'epochs/epoch_003.e2e'):
+        with open(os.path.join(whole, name), 'rb') as a, open(os.path.join(cut, name), 'rb') as b:
+            assert a.read() == b.read(), name
+    assert without_seconds(whole) == without_seconds(cut)
+    assert not [n for n in os.listdir(cut) if '.tmp.' in n]
 
 
 def test_bad_arguments_exit_2_with_one_line(tiny, tmp_path):
