@@ -163,6 +163,26 @@ def test_extra_training_towns_are_recorded_and_linked_into_one_recording(tmp_pat
     out = tmp_path / 'old'
     out.mkdir()
     legacy = {k: v for k, v in old.items()
-              if k not in ('extra_train_towns', 'extra_observations', 'large_steer')}
+              if k not in ('extra_train_towns', 'extra_observations', 'large_steer',
+                           'lstm_freeze_features')}
     (out / 'reproduce.json').write_text(json.dumps({'config': legacy}))
     _check_out(str(out), old)
+
+
+def test_multitown_trains_the_cnn_lstm_head_on_the_cnns_frozen_convolutions(tmp_path, monkeypatch):
+    """The multitown scale's CNN-LSTM: warm-started from the stage's CNN, every fitting layer
+    from it and the convolutions frozen; other scales train the whole model as before."""
+    import e2edrive.train
+    from e2edrive.reproduce import _Stages, make_config
+    calls = []
+    monkeypatch.setattr(e2edrive.train, 'train', lambda **kw: calls.append(kw) or {})
+    for scale, frozen in (('multitown', True), ('medium', False), ('tiny', False)):
+        config = make_config(scale)
+        assert config['lstm_freeze_features'] is frozen
+        stages = _Stages(str(tmp_path / scale), config, 2, 2, lambda line: None, None)
+        stages.train('cnn_lstm')
+        stages.train('cnn')
+        lstm, cnn = calls[-2], calls[-1]
+        assert lstm['freeze_features'] is frozen and lstm['init_all'] is frozen
+        assert (lstm['init_from'] is not None) == config['lstm_init_from_cnn']
+        assert not cnn['freeze_features'] and cnn['init_from'] is None

@@ -45,13 +45,16 @@ SCALES = {
                    test_vehicles=15, frame_stride=2, lstm_init_from_cnn=True),
     # multitown (results/multitown): medium's recording settings with the training driving spread
     # over town1 (30,000 observations) and five generated towns (6,000 each), left turns upsampled
-    # too (large_steer 0.3), 3 CNN epochs and the CNN-LSTM warm-started for 2 on shared frames.
+    # too (large_steer 0.3), 3 CNN epochs and the CNN-LSTM for 2 on shared frames, its head only
+    # on the CNN's frozen convolutions (dense1 from the CNN too): in results/multitown that gave
+    # the lowest validation loss of any model (0.0047 against 0.0053 for the whole model trained
+    # from the same warm start) in 10 minutes an epoch instead of 23.
     # The generated towns give junctions whose pictures differ while the commands mean the same:
     # the CNN so trained followed the unseen town's commands where town1's data alone did not.
     'multitown': dict(train_observations=30000, test_observations=4000, cnn_epochs=3,
                       lstm_epochs=2, runs=10, time_limit_s=0.0, train_vehicles=20,
                       test_vehicles=15, frame_stride=2, lstm_init_from_cnn=True,
-                      shared_frames=True, large_steer=0.3,
+                      shared_frames=True, large_steer=0.3, lstm_freeze_features=True,
                       extra_train_towns=['gen:1', 'gen:2', 'gen:3', 'gen:4', 'gen:5'],
                       extra_observations=6000),
     'paper': dict(train_observations=117889, test_observations=23173, cnn_epochs=100,
@@ -67,7 +70,10 @@ COMMON = dict(weathers=list(PAPER_WEATHERS), noise=0.2, recovery=0.2, episode_fr
               shared_frames=False,
               # More training towns beside town_train (recorded with extra_observations each and
               # linked into one training recording), and prepare's large-steer threshold.
-              extra_train_towns=[], extra_observations=0, large_steer=0.4)
+              extra_train_towns=[], extra_observations=0, large_steer=0.4,
+              # The CNN-LSTM's head only, on the warm start's frozen convolutions (train
+              # --init-all --freeze-features); needs lstm_init_from_cnn.
+              lstm_freeze_features=False)
 MODELS = ('cnn', 'cnn_lstm')
 AGENTS = ('autopilot',) + MODELS
 ROW_NAMES = {'autopilot': 'Autopilot (ours)', 'cnn': 'CNN (ours)', 'cnn_lstm': 'CNN-LSTM (ours)'}
@@ -120,7 +126,7 @@ def _identity(config):
 # Settings added after runs were committed, with the value those runs had: a reproduce.json
 # without one of them means that value.
 _ADDED_SETTINGS = {'shared_frames': False, 'extra_train_towns': [], 'extra_observations': 0,
-                   'large_steer': 0.4}
+                   'large_steer': 0.4, 'lstm_freeze_features': False}
 
 
 def _check_out(out, config):
@@ -240,7 +246,9 @@ class _Stages:
         run = self.path(model)
         epochs = c['cnn_epochs'] if model == 'cnn' else c['lstm_epochs']
         init = self.path('cnn', 'best.e2e') if model != 'cnn' and c['lstm_init_from_cnn'] else None
+        frozen = init is not None and c['lstm_freeze_features']
         return self._run('train %s (%d epochs)' % (model, epochs), train, init_from=init,
+                         init_all=frozen, freeze_features=frozen,
                          data=self.path('data', 'train_set'), model=model, out=run, epochs=epochs,
                          batch=c['batch'], seed=c['seed'], threads=self.threads,
                          learning_rate=c['learning_rate'], shared_frames=c['shared_frames'],
