@@ -13,11 +13,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
 
+#include "core/base/checksum.hpp"
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
 #include "core/base/first_exception.hpp"
 #include "core/data/recording_layout.hpp"
-#include "core/base/checksum.hpp"
 
 namespace e2e::data {
 namespace {

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/base/atomic_file.hpp"
+#include "core/base/checksum.hpp"
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
 #include "core/data/batch_reader.hpp"
@@ -14,7 +15,6 @@
 #include "core/data/training_index.hpp"
 #include "core/data/training_set.hpp"
 #include "core/nn/io/checkpoint.hpp"
-#include "core/base/checksum.hpp"
 #include "core/nn/model/model.hpp"
 #include "core/nn/tensor/random.hpp"
 #include "core/train/history_csv.hpp"

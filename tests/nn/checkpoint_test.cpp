@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
+#include "core/base/checksum.hpp"
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
-#include "core/base/checksum.hpp"
 #include "tests/nn/model_test_support.hpp"
 #include "tests/nn/tiny_models.hpp"
 

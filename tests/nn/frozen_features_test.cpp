@@ -65,7 +65,8 @@ TEST(FrozenFeatures, StepsLeaveTheExtractorAndTrainTheHead) {
   for (std::size_t i = 0; i < head; ++i) ASSERT_EQ(after[i], before[i]) << "frozen weight " << i;
   for (std::size_t i = 0; i < head; ++i) ASSERT_EQ(m.optimizer().first_moment()[i], 0.0f) << i;
   bool head_moved = false;
-  for (std::size_t i = head; i < after.size() && !head_moved; ++i) head_moved = after[i] != before[i];
+  for (std::size_t i = head; i < after.size() && !head_moved; ++i)
+    head_moved = after[i] != before[i];
   EXPECT_TRUE(head_moved);
   // Unfrozen, the extractor trains again.
   m.set_features_frozen(false);
@@ -101,7 +102,8 @@ TEST(FrozenFeatures, ASequenceModelFreezesTheSameOnSharedFrames) {
   const std::vector<float> after = values_of(m);
   for (std::size_t i = 0; i < head; ++i) ASSERT_EQ(after[i], before[i]) << "frozen weight " << i;
   bool head_moved = false;
-  for (std::size_t i = head; i < after.size() && !head_moved; ++i) head_moved = after[i] != before[i];
+  for (std::size_t i = head; i < after.size() && !head_moved; ++i)
+    head_moved = after[i] != before[i];
   EXPECT_TRUE(head_moved);
 }
 

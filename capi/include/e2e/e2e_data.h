@@ -154,7 +154,7 @@ E2E_API e2e_status_t e2e_dataset_create(const char* set_dir, const e2e_dataset_p
                                         e2e_dataset_t** out);
 /* ABI 1 name (an alias for the whole of ABI 2). */
 E2E_API E2E_DEPRECATED(e2e_dataset_create) e2e_status_t
-e2e_dataset_open(const char* set_dir, const e2e_dataset_params_t* params, e2e_dataset_t** out);
+    e2e_dataset_open(const char* set_dir, const e2e_dataset_params_t* params, e2e_dataset_t** out);
 E2E_API e2e_status_t e2e_dataset_destroy(e2e_dataset_t* dataset);
 E2E_API e2e_status_t e2e_dataset_get_info(const e2e_dataset_t* dataset, e2e_dataset_info_t* out);
 /* The next batch, in caller buffers sized for batch_size items: images batch x steps x H x W x 3

@@ -92,9 +92,9 @@ E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* r
 /* ABI 1 names (aliases for the whole of ABI 2). */
 typedef e2e_map_draw_params_t e2e_draw_params_t;
 E2E_API E2E_DEPRECATED(e2e_map_draw_default_params) e2e_status_t
-e2e_draw_default_params(e2e_draw_params_t* params);
+    e2e_draw_default_params(e2e_draw_params_t* params);
 E2E_API E2E_DEPRECATED(e2e_map_draw_default_params_sized) e2e_status_t
-e2e_draw_default_params_sized(e2e_draw_params_t* params, size_t size);
+    e2e_draw_default_params_sized(e2e_draw_params_t* params, size_t size);
 
 /* ---- routes ---- */
 
@@ -146,9 +146,9 @@ E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
 /* ABI 1 names (aliases for the whole of ABI 2). */
 typedef e2e_route_follower_params_t e2e_follower_params_t;
 E2E_API E2E_DEPRECATED(e2e_route_follower_default_params) e2e_status_t
-e2e_follower_default_params(e2e_follower_params_t* params);
+    e2e_follower_default_params(e2e_follower_params_t* params);
 E2E_API E2E_DEPRECATED(e2e_route_follower_default_params_sized) e2e_status_t
-e2e_follower_default_params_sized(e2e_follower_params_t* params, size_t size);
+    e2e_follower_default_params_sized(e2e_follower_params_t* params, size_t size);
 E2E_API e2e_status_t e2e_route_follower_destroy(e2e_route_follower_t* follower);
 
 typedef struct e2e_route_state {

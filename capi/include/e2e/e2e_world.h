@@ -166,7 +166,7 @@ E2E_API e2e_status_t e2e_world_observation_bounds(float* low, float* high, size_
                                                   size_t* needed);
 /* ABI 1 name (an alias for the whole of ABI 2). */
 E2E_API E2E_DEPRECATED(e2e_world_observation_bounds) e2e_status_t
-e2e_observation_bounds(float* low, float* high, size_t cap, size_t* needed);
+    e2e_observation_bounds(float* low, float* high, size_t cap, size_t* needed);
 
 typedef enum e2e_episode_status {
   E2E_EPISODE_RUNNING = 0,
@@ -335,8 +335,8 @@ E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_c
 /* The seed an auto-reset (and the Python Env's reset() without a seed) uses after `seed`. */
 E2E_API e2e_status_t e2e_world_next_seed(uint64_t seed, uint64_t* out);
 /* ABI 1 name (an alias for the whole of ABI 2). */
-E2E_API E2E_DEPRECATED(e2e_world_next_seed) e2e_status_t e2e_seed_next(uint64_t seed,
-                                                                       uint64_t* out);
+E2E_API E2E_DEPRECATED(e2e_world_next_seed) e2e_status_t
+    e2e_seed_next(uint64_t seed, uint64_t* out);
 
 #ifdef __cplusplus
 }

@@ -4,10 +4,10 @@
 #include <vector>
 
 #include "core/base/atomic_file.hpp"
+#include "core/base/checksum.hpp"
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
 #include "core/nn/io/byte_io.hpp"
-#include "core/base/checksum.hpp"
 
 namespace e2e::nn {
 namespace {

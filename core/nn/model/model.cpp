@@ -450,10 +450,9 @@ double Model::timed_gradients(int samples, const float* targets, Forward&& forwa
 void Model::apply_gradients() {
   const auto t = std::chrono::steady_clock::now();
   last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
-  const std::size_t first =
-      !features_frozen_ ? 0
-      : features_end_ < param_begin_.size() ? param_begin_[features_end_]
-                                            : params_.count();
+  const std::size_t first = !features_frozen_                     ? 0
+                            : features_end_ < param_begin_.size() ? param_begin_[features_end_]
+                                                                  : params_.count();
   adam_.step(options_.adam, params_.values(), params_.grads(), first);
   params_.mark_changed();
   step_times_.optimizer_s = seconds_since(t);

@@ -44,8 +44,8 @@ void Model::build_layers() {
     const LayerSpec& l = spec_.layers[at];
     std::unique_ptr<Layer> layer;
     // The feature extractor ends where the vector inputs or the first dense or lstm come in.
-    if (features_end_ == 0 && (l.kind == LayerKind::kConcat || l.kind == LayerKind::kDense ||
-                               l.kind == LayerKind::kLstm))
+    if (features_end_ == 0 &&
+        (l.kind == LayerKind::kConcat || l.kind == LayerKind::kDense || l.kind == LayerKind::kLstm))
       features_end_ = layers_.size();
     param_begin_.push_back(params_.count());
     try {
