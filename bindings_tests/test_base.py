@@ -1,4 +1,5 @@
 import ctypes
+import json
 import os
 import subprocess
 import sys
@@ -36,7 +37,9 @@ def test_cli_version_json():
     r = subprocess.run([sys.executable, '-m', 'e2edrive', 'version', '--json'], env=env,
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    assert '"abi": 1' in r.stdout
+    out = json.loads(r.stdout)
+    assert out == {'version': e2edrive.version(), 'abi': _lib.ABI_VERSION}
+    assert out['abi'] == 2  # ABI 2: the renames of README's table, with ABI 1's names as aliases
 
 
 def test_openmp_threads_sleep_unless_the_user_says_otherwise():
