@@ -81,8 +81,10 @@ int Cameras::height() const {
 }
 
 std::size_t Cameras::image_bytes(std::size_t camera) const {
-  require(camera < settings_.rig.size(),
-          "camera " + std::to_string(camera) + " of " + std::to_string(settings_.rig.size()));
+  // Runs for every camera of every frame: the message is built only on failure.
+  if (camera >= settings_.rig.size())
+    fail(ErrorCode::kInvalidArg,
+         "camera " + std::to_string(camera) + " of " + std::to_string(settings_.rig.size()));
   const render::CameraSpec& c = settings_.rig[camera];
   return static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height) * 3;
 }
@@ -136,9 +138,9 @@ void Cameras::finish(std::span<std::uint8_t> frame) {
   if (renderer_->frames_in_flight() == 0) {
     fail(ErrorCode::kBadState, "no frame in flight: begin one first");
   }
-  require(frame.size() >= frame_bytes(), "a frame of the cameras needs " +
-                                             std::to_string(frame_bytes()) + " bytes, got " +
-                                             std::to_string(frame.size()));
+  if (frame.size() < frame_bytes())  // per frame: no message unless it fails
+    fail(ErrorCode::kInvalidArg, "a frame of the cameras needs " + std::to_string(frame_bytes()) +
+                                     " bytes, got " + std::to_string(frame.size()));
   std::array<std::span<std::uint8_t>, kMaxCameras> images;
   std::size_t at = 0;
   for (std::size_t i = 0; i < settings_.rig.size(); ++i) {

@@ -11,20 +11,12 @@
 
 #include "core/base/error.hpp"
 #include "core/env/env.hpp"
+#include "tests/env/code_of.hpp"
 
 namespace e2e::env {
 namespace {
 
-// The code of the Error f throws; nullopt when it throws none.
-std::optional<ErrorCode> code_of(const std::function<void()>& f, std::string* message = nullptr) {
-  try {
-    f();
-  } catch (const Error& e) {
-    if (message) *message = e.what();
-    return e.code();
-  }
-  return std::nullopt;
-}
+using testing::code_of;
 
 EnvConfig town2(std::uint64_t seed = 3) {
   EnvConfig c;

@@ -299,9 +299,12 @@ void Model::set_features_frozen(bool frozen) {
   plan_gradients();
   // Frozen weights get no gradient: clear what an earlier step left, so that clipping's norm and
   // Adam see zeros there.
-  const std::size_t first_trained =
-      features_end_ < param_begin_.size() ? param_begin_[features_end_] : params_.count();
-  if (frozen) std::fill(params_.grads(), params_.grads() + first_trained, 0.0f);
+  if (frozen) std::fill(params_.grads(), params_.grads() + first_trained_parameter(), 0.0f);
+}
+
+std::size_t Model::first_trained_parameter() const {
+  if (!features_frozen_) return 0;
+  return features_end_ < param_begin_.size() ? param_begin_[features_end_] : params_.count();
 }
 
 // The runs of the last forward(), back to front.
@@ -450,10 +453,7 @@ double Model::timed_gradients(int samples, const float* targets, Forward&& forwa
 void Model::apply_gradients() {
   const auto t = std::chrono::steady_clock::now();
   last_gradient_norm_ = clip_by_global_norm(params_.grads(), params_.count(), options_.clip_norm);
-  const std::size_t first = !features_frozen_                     ? 0
-                            : features_end_ < param_begin_.size() ? param_begin_[features_end_]
-                                                                  : params_.count();
-  adam_.step(options_.adam, params_.values(), params_.grads(), first);
+  adam_.step(options_.adam, params_.values(), params_.grads(), first_trained_parameter());
   params_.mark_changed();
   step_times_.optimizer_s = seconds_since(t);
 }

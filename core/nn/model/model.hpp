@@ -146,6 +146,8 @@ class Model {
  private:
   void build_layers();
   void plan_gradients();
+  // The flat index of the first parameter training changes (0 unless the features are frozen).
+  std::size_t first_trained_parameter() const;
   bool trains(std::size_t layer) const {
     return layers_[layer]->has_parameters() && !(features_frozen_ && layer < features_end_);
   }
