@@ -108,6 +108,21 @@ def test_prepare_json_is_stored_in_the_set_and_the_reader_reads_it(recording, tm
             assert ds.steps == 5 and ds.next()[0].shape == (2, 5, 180, 300, 3)
 
 
+def test_keyframe_copies_add_cnn_lstm_windows_only(recording, tmp_path):
+    plain = prepare(recording, str(tmp_path / 'plain'))
+    r = cli('prepare', recording, '--out', str(tmp_path / 'kf'), '--keyframe-copies', '2',
+            '--keyframe-change', '0', '--json')
+    assert r.returncode == 0, r.stderr
+    boosted = json.loads(r.stdout)
+    assert plain['keyframe_windows'] == 0 and boosted['keyframe_windows'] > 0
+    assert (boosted['train_samples'], boosted['val_samples']) == \
+        (plain['train_samples'], plain['val_samples'])
+    assert boosted['train_sequences'] + boosted['val_sequences'] > \
+        plain['train_sequences'] + plain['val_sequences']
+    options = json.load(open(str(tmp_path / 'kf' / 'set.json')))['options']
+    assert options['keyframe_copies'] == 2 and options['keyframe_change'] == 0
+
+
 def test_killed_campaign_resumes_without_loss_or_duplicates(tmp_path):
     rec = str(tmp_path / 'rec')
     args = ['collect', '--town', 'town2', '--observations', '120', '--episode-frames', '20',
@@ -188,6 +203,8 @@ def test_bad_data_names_the_file_and_skip_bad_counts_it(recording, tmp_path):
     ['collect', '--out', 'x', '--noise', '1.5'],
     ['collect', '--out', 'x', '--vehicles', 'a,b'],
     ['prepare', 'x', '--out', 'y', '--train-share', '0'],
+    ['prepare', 'x', '--out', 'y', '--keyframe-copies', '11'],
+    ['prepare', 'x', '--out', 'y', '--keyframe-change', '-1'],
     ['data', 'stats', 'x', '--bins', '0'],
 ])
 def test_bad_arguments_exit_2_with_one_line(args):

@@ -138,6 +138,8 @@ e2e_prepare_params_t default_prepare_params() {
   p.red_light_horizon_m = o.red_light_horizon_m;
   p.per_camera_balance = o.per_camera_balance;
   p.start_windows = o.start_windows;
+  p.keyframe_copies = o.keyframe_copies;
+  p.keyframe_change = o.keyframe_change;
   return p;
 }
 
@@ -232,6 +234,8 @@ E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepar
     o.red_light_horizon_m = p.red_light_horizon_m;
     o.per_camera_balance = p.per_camera_balance != 0;
     o.start_windows = p.start_windows != 0;
+    o.keyframe_copies = p.keyframe_copies;
+    o.keyframe_change = p.keyframe_change;
     const e2e::data::PrepareResult r = e2e::data::prepare_training_set(recording_dir, o);
     copy_job_result_out(e2e::data::prepare_result_json(r), json, cap, needed);
   });

@@ -64,6 +64,10 @@ void validate(const PrepareOptions& o) {
           "prepare: sequence length must be 1..64");
   require(o.sequence_interval >= 1 && o.sequence_interval <= 100,
           "prepare: sequence interval must be 1..100");
+  require(o.keyframe_copies >= 0 && o.keyframe_copies <= 10,
+          "prepare: keyframe copies must be 0..10");
+  require(std::isfinite(o.keyframe_change) && o.keyframe_change >= 0 && o.keyframe_change <= 2,
+          "prepare: keyframe change must be in 0..2");
   require(std::isfinite(o.red_light_horizon_m) && o.red_light_horizon_m >= 0 &&
               o.red_light_horizon_m <= 1000,
           "prepare: red light horizon must be 0 (the route's light up to 60 m) or 0..1000 m");
@@ -150,6 +154,19 @@ const LogRow& target_row(const std::vector<EpisodeRecord>& episodes, const Index
   return episodes[static_cast<std::size_t>(it.episode)].rows[it.rows.back()];
 }
 
+// A window whose expert label moves by more than keyframe_change from its previous step's (one
+// interval back): a change the history alone does not predict.
+bool is_keyframe(const std::vector<EpisodeRecord>& episodes, const IndexItem& it,
+                 const PrepareOptions& o) {
+  if (o.keyframe_copies == 0 || it.rows.size() < 2) return false;
+  const LogRow& now = target_row(episodes, it);
+  const LogRow& before =
+      episodes[static_cast<std::size_t>(it.episode)].rows[it.rows[it.rows.size() - 2]];
+  return std::abs(now.steer - before.steer) > o.keyframe_change ||
+         std::abs(now.throttle - before.throttle) > o.keyframe_change ||
+         std::abs(now.brake - before.brake) > o.keyframe_change;
+}
+
 // Step 6: each sample, then its augmented copy.
 std::vector<IndexItem> finish_augment(std::vector<IndexItem> kept, const PrepareOptions& o) {
   if (!o.augment) return kept;
@@ -188,7 +205,8 @@ std::vector<std::pair<std::size_t, std::size_t>> observations(const std::vector<
 // With per_camera_balance, the decisions of old: per camera sample, on its shifted label.
 std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
                                            const std::vector<EpisodeRecord>& episodes,
-                                           const PrepareOptions& o) {
+                                           const PrepareOptions& o,
+                                           std::int64_t* keyframes = nullptr) {
   std::vector<std::pair<std::size_t, std::size_t>> groups;
   if (o.per_camera_balance) {
     for (std::size_t i = 0; i < items.size(); ++i) groups.emplace_back(i, i + 1);
@@ -205,14 +223,22 @@ std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
   for (const auto& g : groups) {
     const IndexItem k = key(g);
     const LogRow& row = target_row(episodes, k);
-    if (std::abs(row.speed_kmh) < kStationaryKmh &&
+    // A keyframe escapes the downsampling: the change points most worth learning (pulling away
+    // at a green light, braking for a red one) are often at a standstill or on a straight road.
+    const bool keyframe = is_keyframe(episodes, k, o);
+    if (!keyframe && std::abs(row.speed_kmh) < kStationaryKmh &&
         unit(item_hash(o.seed, kStationary, k, 0)) >= o.stationary_keep)
       continue;
     const double steer =
         o.per_camera_balance ? std::abs(static_cast<double>(k.steer)) : std::abs(row.steer);
-    if (steer < o.small_steer && unit(item_hash(o.seed, kSmallSteer, k, 0)) >= o.small_steer_keep)
+    if (!keyframe && steer < o.small_steer &&
+        unit(item_hash(o.seed, kSmallSteer, k, 0)) >= o.small_steer_keep)
       continue;
-    const int copies = steer > o.large_steer ? 1 + o.large_steer_copies : 1;
+    int copies = steer > o.large_steer ? 1 + o.large_steer_copies : 1;
+    if (keyframe) {
+      copies += o.keyframe_copies;
+      if (keyframes != nullptr) ++*keyframes;
+    }
     for (int c = 0; c < copies; ++c) kept.push_back(g);
   }
 
@@ -294,7 +320,8 @@ PrepareResult prepare_training_set(const std::string& recording_dir, const Prepa
   samples = balance_and_augment(std::move(samples), episodes, o);
   result.small_steer_share_after = small_share(samples, episodes, o);
   std::vector<IndexItem> sequences =
-      balance_and_augment(camera_items(episodes, is_train, o, o.sequence_length), episodes, o);
+      balance_and_augment(camera_items(episodes, is_train, o, o.sequence_length), episodes, o,
+                          &result.keyframe_windows);
   for (const IndexItem& it : samples) (it.train ? result.train_samples : result.val_samples) += 1;
   for (const IndexItem& it : sequences)
     (it.train ? result.train_sequences : result.val_sequences) += 1;
@@ -329,6 +356,8 @@ PrepareResult prepare_training_set(const std::string& recording_dir, const Prepa
                                   .add("red_light_horizon_m", o.red_light_horizon_m)
                                   .add("per_camera_balance", o.per_camera_balance)
                                   .add("start_windows", o.start_windows)
+                                  .add("keyframe_copies", o.keyframe_copies)
+                                  .add("keyframe_change", o.keyframe_change)
                                   .str();
   const render::CameraSpec& cam = episodes.front().meta.cameras.front();
   const std::string summary = prepare_result_json(result);
@@ -359,6 +388,7 @@ std::string prepare_result_json(const PrepareResult& r) {
       .add("val_episodes", r.val_episodes)
       .add("small_steer_share_before", r.small_steer_share_before)
       .add("small_steer_share_after", r.small_steer_share_after)
+      .add("keyframe_windows", r.keyframe_windows)
       .add("skipped_episodes", r.bad.skipped_episodes)
       .add("skipped_rows", r.bad.skipped_rows)
       .add("skipped_frames", r.bad.skipped_frames)

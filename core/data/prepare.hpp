@@ -9,6 +9,9 @@
 // 4. steering balance on the expert's (centre) label: observations with |steer| < small_steer are
 //    kept with probability small_steer_keep, those with |steer| > large_steer get
 //    large_steer_copies duplicates; an observation's camera samples are kept or dropped together;
+//    CNN-LSTM windows whose expert label changes from the window's previous step by more than
+//    keyframe_change are kept whatever their speed and steering, with keyframe_copies duplicates
+//    more (off by default);
 // 5. junction HLC balance: left, right and straight observations are each downsampled to the
 //    count of the rarest of them that occurs;
 // 6. one augmented copy per sample with a transform drawn at random (id and seed in the index; the
@@ -60,6 +63,14 @@ struct PrepareOptions {
   // CNN-LSTM windows from an episode's first frame on, older steps repeating that frame (what the
   // model driver sees after a reset); off: only whole windows, as sets made before.
   bool start_windows = true;
+  // Keyframes (CNN-LSTM windows only): a window whose target label differs from the label of its
+  // previous step (one sequence interval back) by more than keyframe_change in steer, throttle or
+  // brake gets keyframe_copies extra copies. A model with a history can predict most labels by
+  // repeating the action it sees in the history (the speed and the image change with the last
+  // control): the "copycat" shortcut, which fails in closed loop, where the history is the
+  // model's own driving (Wen et al., 2020; 2021 weight such change points up). 0: off.
+  int keyframe_copies = 0;
+  double keyframe_change = 0.1;
 };
 
 struct PrepareResult {
@@ -69,6 +80,8 @@ struct PrepareResult {
   // per_camera_balance: whose own label has) among the camera samples before balancing, and in
   // the final set.
   double small_steer_share_before = 0, small_steer_share_after = 0;
+  // CNN-LSTM windows (observations, before copies) that count as keyframes.
+  std::int64_t keyframe_windows = 0;
   BadDataReport bad;
 };
 

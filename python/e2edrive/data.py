@@ -130,7 +130,8 @@ _PREPARE_FIELDS = {
     'large_steer_copies': int, 'balance_hlc': bool, 'stationary_keep': float,
     'train_share': float, 'sequence_length': int, 'sequence_interval': int, 'seed': int,
     'skip_bad': bool, 'threads': int, 'red_light_horizon_m': float,
-    'per_camera_balance': bool, 'start_windows': bool,
+    'per_camera_balance': bool, 'start_windows': bool, 'keyframe_copies': int,
+    'keyframe_change': float,
 }
 
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
@@ -300,6 +301,66 @@ TEST(Prepare, AHorizonNeedsTheLoggedLightDistance) {
   EXPECT_NO_THROW(prepare_training_set(rec, o));
 }
 
+// Keyframes: a window whose label moves from its previous step's by more than keyframe_change
+// gets keyframe_copies extra copies and escapes the downsampling; the CNN's samples are unchanged.
+bool window_changes(const TrainingSet& s, const IndexItem& it, double change) {
+  const LogRow& now = row_of(s, it, it.rows.size() - 1);
+  const LogRow& before = row_of(s, it, it.rows.size() - 2);
+  return std::abs(now.steer - before.steer) > change ||
+         std::abs(now.throttle - before.throttle) > change ||
+         std::abs(now.brake - before.brake) > change;
+}
+
+TEST(Prepare, KeyframeWindowsAreCopiedAndKept) {
+  PrepareOptions o;
+  o.augment = false;
+  o.small_steer_keep = o.stationary_keep = 1;
+  o.large_steer_copies = 0;
+  o.balance_hlc = false;
+  o.include_noisy = true;
+  const Prepared plain = prepare(o);
+  EXPECT_EQ(plain.result.keyframe_windows, 0);
+  o.keyframe_copies = 2;
+  o.keyframe_change = 0.5;
+  o.out.clear();
+  const Prepared boosted = prepare(o, plain.recording);
+  EXPECT_EQ(boosted.result.train_samples, plain.result.train_samples);
+  EXPECT_EQ(boosted.result.val_samples, plain.result.val_samples);
+
+  using Key = std::tuple<int, int, std::size_t>;  // episode, camera, target row
+  std::map<Key, int> before, after;
+  for (const IndexItem& it : plain.loaded->sequences)
+    ++before[{it.episode, it.camera, it.rows.back()}];
+  std::int64_t keyframes = 0, others = 0;
+  for (const IndexItem& it : boosted.loaded->sequences)
+    ++after[{it.episode, it.camera, it.rows.back()}];
+  ASSERT_EQ(after.size(), before.size());
+  for (const IndexItem& it : plain.loaded->sequences) {
+    const bool key = window_changes(*plain.loaded, it, o.keyframe_change);
+    EXPECT_EQ(after.at({it.episode, it.camera, it.rows.back()}), key ? 3 : 1);
+    if (camera_of(*plain.loaded, it) == "center") (key ? keyframes : others) += 1;
+  }
+  EXPECT_GT(keyframes, 0);
+  EXPECT_GT(others, 0);
+  EXPECT_EQ(boosted.result.keyframe_windows, keyframes);
+  const JsonValue v = parse_json(read_file(boosted.set + "/set.json"), "set.json");
+  EXPECT_EQ(v.at("options", "").at("keyframe_copies", "").as_int(""), 2);
+
+  // With every small-steer and standing observation dropped, the keyframes among them stay.
+  o.small_steer_keep = o.stationary_keep = 0;
+  o.keyframe_copies = 1;
+  o.out.clear();
+  const Prepared strict = prepare(o, plain.recording);
+  std::set<Key> kept;
+  for (const IndexItem& it : strict.loaded->sequences)
+    kept.insert({it.episode, it.camera, it.rows.back()});
+  for (const IndexItem& it : plain.loaded->sequences)
+    if (window_changes(*plain.loaded, it, o.keyframe_change)) {
+      EXPECT_TRUE(kept.count({it.episode, it.camera, it.rows.back()}));
+    }
+  EXPECT_LT(kept.size(), before.size());
+}
+
 TEST(Prepare, BadOptionsNameTheSetting) {
   PrepareOptions o;
   o.out = fresh_dir("bad");
@@ -310,6 +371,14 @@ TEST(Prepare, BadOptionsNameTheSetting) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::kInvalidArg);
     EXPECT_NE(std::string(e.what()).find("small steer keep"), std::string::npos);
+  }
+  o.small_steer_keep = 0.3;
+  o.keyframe_copies = 11;
+  try {
+    prepare_training_set(write_synthetic_recording(fresh_dir("rec")), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("keyframe copies"), std::string::npos);
   }
 }
 

@@ -104,6 +104,9 @@ typedef struct e2e_prepare_params {
   double red_light_horizon_m; /* red light input within this of the stop line; default 12; 0: 60 m */
   int32_t per_camera_balance; /* default 0: balance per observation on the expert's label */
   int32_t start_windows;      /* default 1: CNN-LSTM windows from an episode's first frame */
+  /* Appended in ABI 2.x: */
+  int32_t keyframe_copies; /* default 0: extra copies of CNN-LSTM windows whose label changes */
+  double keyframe_change;  /* default 0.1: the change in steer, throttle or brake that counts */
 } e2e_prepare_params_t;
 
 E2E_API e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params);

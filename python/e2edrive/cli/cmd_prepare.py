@@ -39,6 +39,13 @@ def register(sub):
                    help='balance each camera sample on its shifted label (as sets made before)')
     p.add_argument('--no-start-windows', action='store_true',
                    help='CNN-LSTM windows only once whole (none repeat the first frame)')
+    p.add_argument('--keyframe-copies', type=int, default=0, metavar='N',
+                   help='extra copies of CNN-LSTM windows whose expert label changes from the '
+                        "window's previous step (kept whatever their speed and steering; "
+                        'default 0: off)')
+    p.add_argument('--keyframe-change', type=float, default=None, metavar='D',
+                   help='the change in steer, throttle or brake that makes a keyframe '
+                        '(default 0.1)')
     p.add_argument('--no-hlc-balance', action='store_true')
     p.add_argument('--stationary-keep', type=float, default=0.2, metavar='P')
     p.add_argument('--train-share', type=float, default=0.7, metavar='P',
@@ -63,6 +70,10 @@ def _check(args):
                          % args.red_light_horizon)
     if args.large_copies < 0:
         raise UsageError('--large-copies must not be negative')
+    if not 0 <= args.keyframe_copies <= 10:
+        raise UsageError('--keyframe-copies must be 0..10, got %d' % args.keyframe_copies)
+    if args.keyframe_change is not None and not 0.0 <= args.keyframe_change <= 2.0:
+        raise UsageError('--keyframe-change must be in 0..2, got %g' % args.keyframe_change)
 
 
 def run(args):
@@ -77,7 +88,8 @@ def run(args):
                 seed=args.seed, skip_bad=args.skip_bad,
                 red_light_horizon_m=args.red_light_horizon,
                 per_camera_balance=args.per_camera_balance,
-                start_windows=not args.no_start_windows)
+                start_windows=not args.no_start_windows,
+                keyframe_copies=args.keyframe_copies, keyframe_change=args.keyframe_change)
     if args.json:
         print(json.dumps(r))
     else:
