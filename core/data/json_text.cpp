@@ -1,3 +1,6 @@
+// Our own rather than nlohmann-json: about twice its speed on the project's files, reading and
+// writing, and a writer whose bytes stay as they are (campaign.json is compared as text); measured
+// in docs/BENCHMARKS.md, "JSON: ours against nlohmann-json".
 #include "core/data/json_text.hpp"
 
 #include <array>
@@ -154,26 +157,52 @@ class Parser {
           out += '\f';
           break;
         case 'u': {
-          if (pos_ + 4 > s_.size()) bad("short \\u escape");
-          unsigned code = 0;
-          const auto r = std::from_chars(s_.data() + pos_, s_.data() + pos_ + 4, code, 16);
-          if (r.ptr != s_.data() + pos_ + 4) bad("bad \\u escape");
-          pos_ += 4;
-          if (code < 0x80) {
-            out += static_cast<char>(code);
-          } else if (code < 0x800) {
-            out += static_cast<char>(0xC0 | (code >> 6));
-            out += static_cast<char>(0x80 | (code & 0x3F));
-          } else {
-            out += static_cast<char>(0xE0 | (code >> 12));
-            out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (code & 0x3F));
+          unsigned code = hex4();
+          // A character beyond the basic plane comes as a surrogate pair (RFC 8259 section 7):
+          // one code point, four UTF-8 bytes, not two invalid three-byte sequences.
+          if (code >= 0xD800 && code < 0xDC00) {
+            if (pos_ + 2 > s_.size() || s_[pos_] != '\\' || s_[pos_ + 1] != 'u')
+              bad("a \\u high surrogate without its low half");
+            pos_ += 2;
+            const unsigned low = hex4();
+            if (low < 0xDC00 || low >= 0xE000) bad("a \\u high surrogate without its low half");
+            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+          } else if (code >= 0xDC00 && code < 0xE000) {
+            bad("a \\u low surrogate without its high half");
           }
+          append_utf8(out, code);
           break;
         }
         default:
           out += e;
       }
+    }
+  }
+
+  unsigned hex4() {
+    if (pos_ + 4 > s_.size()) bad("short \\u escape");
+    unsigned code = 0;
+    const auto r = std::from_chars(s_.data() + pos_, s_.data() + pos_ + 4, code, 16);
+    if (r.ptr != s_.data() + pos_ + 4) bad("bad \\u escape");
+    pos_ += 4;
+    return code;
+  }
+
+  static void append_utf8(std::string& out, unsigned code) {
+    if (code < 0x80) {
+      out += static_cast<char>(code);
+    } else if (code < 0x800) {
+      out += static_cast<char>(0xC0 | (code >> 6));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else if (code < 0x10000) {
+      out += static_cast<char>(0xE0 | (code >> 12));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (code >> 18));
+      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
     }
   }
 

@@ -101,6 +101,22 @@ TEST(JsonText, ParsesWhatItWritesWith64BitSeeds) {
   EXPECT_EQ(v.at("list", "t").items.size(), 3u);
 }
 
+// \u escapes as Python's json.dumps writes them (ensure_ascii): a character beyond the basic
+// plane is a surrogate pair and becomes one four-byte UTF-8 sequence; a lone half is an error.
+TEST(JsonText, UnicodeEscapesIncludingSurrogatePairs) {
+  const JsonValue v = parse_json(R"({"a": "\u00e9\u20ac\ud83d\ude97"})", "u.json");
+  EXPECT_EQ(v.at("a", "u").as_string("u"), "\xC3\xA9\xE2\x82\xAC\xF0\x9F\x9A\x97");
+  for (const char* bad : {R"({"a": "\ud83d"})", R"({"a": "\ud83dx"})", R"({"a": "\ude97"})",
+                          R"({"a": "\ud83d\u0041"})"}) {
+    try {
+      parse_json(bad, "u.json");
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("surrogate"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(JsonText, ErrorsNameTheSourceAndLine) {
   try {
     parse_json("{\n\"a\": 1,\n\"b\": }", "dir/meta.json");
