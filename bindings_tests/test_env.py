@@ -107,3 +107,25 @@ def test_closed_env_is_safe():
 def test_bad_keyword_fails_at_construction():
     with pytest.raises(TypeError):
         Env(town='town2', colour='red')
+
+
+def test_bench_soak_samples_memory_over_a_run():
+    import json
+    import os
+    import subprocess
+    import sys
+    env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(__file__), '..', 'python'))
+    r = subprocess.run([sys.executable, '-m', 'e2edrive', 'bench', 'soak', '--steps', '400',
+                        '--observations', '20', '--samples', '4', '--town', 'town2',
+                        '--vehicles', '2', '--json'], env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    for part, steps, cameras in (('world', 400, 0), ('cameras', 20, 3)):
+        p = out[part]
+        assert p['steps'] == steps and p['cameras'] == cameras
+        assert [s for s, _ in p['rss_mb']] == sorted(s for s, _ in p['rss_mb'])
+        assert p['rss_mb'][0][0] == 0 and p['rss_mb'][-1][0] == steps
+        assert all(mb > 10 for _, mb in p['rss_mb']) and p['rss_max_mb'] >= p['rss_mb'][-1][1]
+    r = subprocess.run([sys.executable, '-m', 'e2edrive', 'bench', 'soak', '--steps', '0',
+                        '--observations', '0'], env=env, capture_output=True, text=True)
+    assert r.returncode == 2 and 'one above 0' in r.stderr
