@@ -13,6 +13,7 @@ from e2edrive.map import Map
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), '..'))
 TOWN01 = os.path.join(SHARED_MAPS, 'Town01.xodr')
+MAP_DATA = os.path.join(ROOT, 'tests', 'data', 'map')
 needs_carla = pytest.mark.skipif(not os.path.exists(TOWN01), reason='CARLA maps not beside repo')
 
 
@@ -31,7 +32,8 @@ def town2():
 def test_info_keys_and_sizes(town2):
     info = town2.info()
     assert set(info) == {'roads', 'junctions', 'driving_lanes', 'lane_length_m', 'traffic_lights',
-                         'speed_signs', 'bounds'}
+                         'speed_signs', 'bounds', 'warnings'}
+    assert info['warnings'] == [] and town2.warnings == []
     assert info['junctions'] >= 8
     w = info['bounds'][2] - info['bounds'][0]
     h = info['bounds'][3] - info['bounds'][1]
@@ -152,3 +154,73 @@ def test_cli_draw_writes_png(tmp_path):
     r = cli('map', 'draw', 'town2', '--out', str(out), '--route', 'default')
     assert r.returncode == 0, r.stderr
     assert out.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
+
+
+# The hand-made maps with the faults that other loaders read past (tests/data/map): the file, how
+# many warnings it loads with, and what each warning and the strict refusal name.
+FAULTY_MAPS = [
+    ('dangling_lane_links.xodr', 3, '<lane> -2 of road "b"', 'the link is dropped'),
+    ('repeated_signal_ids.xodr', 2, '<signal> of road "a"', 'this signal is dropped'),
+    ('repeated_object_ids.xodr', 1, '<object> of road "b"', 'this object is dropped'),
+]
+
+
+@pytest.mark.parametrize('name,count,names,action', FAULTY_MAPS)
+def test_faulty_maps_load_with_warnings_locate_and_route(name, count, names, action):
+    path = os.path.join(MAP_DATA, name)
+    with Map(path) as m:
+        warnings = m.warnings
+        assert len(warnings) == count
+        assert all(w.startswith(name + ':') and action in w for w in warnings), warnings
+        assert names in warnings[0]
+        assert m.info()['warnings'] == warnings
+        loc = m.locate(150, -1.75, 0.0)
+        assert (loc['road'], loc['lane']) == ('e', 1)
+        with m.route((5, -1.75, 0.0), (150, -1.75)) as r:
+            assert abs(r.length_m - 145) < 1e-6 and r.commands == ['straight']
+    with open(path) as f:
+        xml = f.read()
+    with Map.from_xodr_string(xml, name) as m:
+        assert m.warnings == warnings
+
+
+@pytest.mark.parametrize('name,count,names,action', FAULTY_MAPS)
+def test_strict_refuses_faulty_maps_naming_the_fault(name, count, names, action):
+    path = os.path.join(MAP_DATA, name)
+    with Map(path) as m:
+        first = m.warnings[0]
+    refusal = first[:first.rindex('; ')]
+    with pytest.raises(E2EError) as e:
+        Map(path, strict=True)
+    assert e.value.status_name == 'E2E_ERR_FORMAT' and refusal in str(e.value)
+    with pytest.raises(E2EError) as e:
+        with open(path) as f:
+            Map.from_xodr_string(f.read(), name, strict=True)
+    assert refusal in str(e.value)
+
+
+@pytest.mark.parametrize('name,count,names,action', FAULTY_MAPS)
+def test_cli_map_info_lists_warnings_and_strict_refuses(name, count, names, action):
+    path = os.path.join(MAP_DATA, name)
+    r = cli('map', 'info', path, '--json')
+    assert r.returncode == 0, r.stderr
+    warnings = json.loads(r.stdout)['warnings']
+    assert len(warnings) == count and names in warnings[0]
+    # Each warning is also one line on stderr.
+    assert r.stderr.splitlines() == ['e2e map: warning: ' + w for w in warnings]
+    r = cli('map', 'info', path, '--json', '--strict')
+    assert r.returncode == 1 and r.stdout == ''
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and 'E2E_ERR_FORMAT' in lines[0] and names in lines[0], r.stderr
+    # Every map command loads the same way.
+    r = cli('map', 'route', path, '--from', '5,-1.75,0', '--to', '150,-1.75', '--json')
+    assert r.returncode == 0 and len(r.stderr.splitlines()) == count, r.stderr
+    assert abs(json.loads(r.stdout)['length_m'] - 145) < 1e-6
+    r = cli('map', 'locate', path, '--at', '150,-1.75', '--json', '--strict')
+    assert r.returncode == 1 and names in r.stderr
+
+
+def test_cli_map_info_of_a_clean_map_has_no_warnings():
+    r = cli('map', 'info', 'town2', '--json', '--strict')
+    assert r.returncode == 0 and r.stderr == '', r.stderr
+    assert json.loads(r.stdout)['warnings'] == []

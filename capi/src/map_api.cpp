@@ -1,4 +1,5 @@
-// e2e_map_*, e2e_route_*, e2e_route_follower_*: the road network over the C ABI.
+// e2e_map_*, e2e_route_*, e2e_route_follower_*: the road network over the C ABI (loading, with
+// its parameters and warnings, is in map_load_api.cpp).
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -8,10 +9,8 @@
 #include "core/map/default_route.hpp"
 #include "core/map/map_drawer.hpp"
 #include "core/map/odr_writer.hpp"
-#include "core/map/opendrive_loader.hpp"
 #include "core/map/random_route.hpp"
 #include "core/map/route_planner.hpp"
-#include "core/map/town_catalog.hpp"
 #include "e2e/e2e.h"
 
 using e2e::ErrorCode;
@@ -63,26 +62,6 @@ e2e_route_t* new_route(e2e::map::Route route) {
 
 extern "C" {
 
-E2E_API e2e_status_t e2e_map_load(const char* town, e2e_map_t** out) {
-  return api_call("e2e_map_load", [&] {
-    require_arg(town, "town");
-    require_arg(out, "out");
-    *out = nullptr;
-    *out = new e2e_map{e2e::map::open_town(town)};
-  });
-}
-
-E2E_API e2e_status_t e2e_map_load_xodr_string(const char* xml, size_t len, const char* source_name,
-                                              e2e_map_t** out) {
-  return api_call("e2e_map_load_xodr_string", [&] {
-    require_arg(xml, "xml");
-    require_arg(out, "out");
-    *out = nullptr;
-    const std::string name = source_name ? source_name : "<string>";
-    *out = new e2e_map{e2e::map::RoadNetwork(e2e::map::parse_opendrive({xml, len}, name), name)};
-  });
-}
-
 E2E_API e2e_status_t e2e_map_destroy(e2e_map_t* map) {
   return api_call("e2e_map_destroy", [&] { delete map; });
 }
@@ -104,6 +83,7 @@ E2E_API e2e_status_t e2e_map_get_info(const e2e_map_t* map, e2e_map_info_t* out)
     v.min_y = st.bounds.min_y;
     v.max_x = st.bounds.max_x;
     v.max_y = st.bounds.max_y;
+    v.warnings = static_cast<uint32_t>(map->network.warnings().size());
     write_sized(v, out);
   });
 }

@@ -15,20 +15,6 @@ constexpr double kMaxLaneWidthM = 100;
 constexpr double kMaxSampleCoordinateM = 2e7;
 constexpr std::size_t kMaxSamples = 3'000'000;
 
-bool is_drivable(odr::LaneType t) {
-  switch (t) {
-    case odr::LaneType::kDriving:
-    case odr::LaneType::kEntry:
-    case odr::LaneType::kExit:
-    case odr::LaneType::kOnRamp:
-    case odr::LaneType::kOffRamp:
-    case odr::LaneType::kConnectingRamp:
-      return true;
-    default:
-      return false;
-  }
-}
-
 void check_samples(const RoadNetwork::Data& d, const odr::Road& road, const odr::Lane& lane,
                    const std::vector<LanePoint>& samples) {
   for (const LanePoint& p : samples) {

@@ -18,6 +18,21 @@ inline const odr::Lane* find_odr_lane(const odr::LaneSection& sec, int id) {
   return lane.id == id ? &lane : nullptr;
 }
 
+// Lanes that vehicles drive: driving, entry, exit and ramp lanes.
+inline bool is_drivable(odr::LaneType t) {
+  switch (t) {
+    case odr::LaneType::kDriving:
+    case odr::LaneType::kEntry:
+    case odr::LaneType::kExit:
+    case odr::LaneType::kOnRamp:
+    case odr::LaneType::kOffRamp:
+    case odr::LaneType::kConnectingRamp:
+      return true;
+    default:
+      return false;
+  }
+}
+
 // Index of the record in force at `s` among records sorted by a non-decreasing key: the last one
 // whose key is <= s, or 0 before the first.
 template <typename T, typename Key>

@@ -1,6 +1,7 @@
 // check_document: the consistency rules that XML syntax cannot express.
 #include <cmath>
 #include <sstream>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -27,7 +28,10 @@ std::string q(const std::string& s) {
 
 class Checker {
  public:
-  Checker(const odr::Document& doc, const std::string& source) : doc_(doc), source_(source) {}
+  // Without `tolerated`, the faults that other loaders read past are errors as any other.
+  Checker(const odr::Document& doc, const std::string& source,
+          std::vector<ToleratedFault>* tolerated)
+      : doc_(doc), source_(source), tolerated_(tolerated) {}
 
   void run() {
     index_ids();
@@ -42,8 +46,8 @@ class Checker {
     if (lane_metres > kMaxTotalLaneLengthM)
       bad(0, "the network is too large: " + num(lane_metres) + " m of lanes (at most " +
                  num(kMaxTotalLaneLengthM) + ")");
-    for (const odr::Road& road : doc_.roads) check_links(road);
-    for (const odr::Junction& j : doc_.junctions) check_junction(j);
+    for (std::size_t r = 0; r < doc_.roads.size(); ++r) check_links(r);
+    for (std::size_t j = 0; j < doc_.junctions.size(); ++j) check_junction(j);
     for (const odr::Road& road : doc_.roads)
       for (const odr::SignalReference& r : road.signal_references)
         if (!signals_.count(r.id))
@@ -58,10 +62,51 @@ class Checker {
   }
 
  private:
-  [[noreturn]] void bad(int line, const std::string& what) const {
+  std::string located(int line, const std::string& what) const {
     std::string msg = source_;
     if (line > 0) msg.append(":").append(std::to_string(line));
-    fail(ErrorCode::kFormat, msg.append(": ").append(what));
+    return msg.append(": ").append(what);
+  }
+
+  [[noreturn]] void bad(int line, const std::string& what) const {
+    fail(ErrorCode::kFormat, located(line, what));
+  }
+
+  // A fault other loaders read past: kept for repair_document when asked to, else an error.
+  void tolerate(ToleratedFault fault, int line, const std::string& what) const {
+    if (!tolerated_) bad(line, what);
+    fault.message = located(line, what);
+    tolerated_->push_back(std::move(fault));
+  }
+
+  // Ids repeated among one road's signals (or objects): the first keeps the id. Signal ids must
+  // also be unique across roads, since references and controllers name signals by id alone.
+  template <typename Item>
+  void index_own_ids(std::size_t road, const std::vector<Item>& items, ToleratedFault::Kind kind,
+                     const char* element, std::unordered_set<std::string>* across_roads) {
+    std::unordered_map<std::string_view, int> first_line;
+    const odr::Road& r = doc_.roads[road];
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      const Item& item = items[k];
+      auto [first, fresh] = first_line.emplace(item.id, item.source_line);
+      if (!fresh) {
+        ToleratedFault f;
+        f.kind = kind;
+        f.road = road;
+        f.index = k;
+        const std::string earlier = first->second > 0
+                                        ? "that of the " + std::string(element) + " at line " +
+                                              std::to_string(first->second)
+                                        : "an earlier " + std::string(element) + "'s";
+        tolerate(std::move(f), item.source_line,
+                 "<" + std::string(element) + "> of road " + q(r.id) + ": attribute 'id' repeats " +
+                     earlier + " on the same road: " + q(item.id));
+        continue;
+      }
+      if (across_roads && !across_roads->insert(item.id).second)
+        bad(item.source_line, "<" + std::string(element) + "> attribute 'id' repeats an earlier " +
+                                  element + "'s: " + q(item.id));
+    }
   }
 
   void index_ids() {
@@ -69,9 +114,8 @@ class Checker {
       const odr::Road& r = doc_.roads[i];
       if (!roads_.emplace(r.id, &r).second)
         bad(r.source_line, "<road> attribute 'id' repeats an earlier road's: " + q(r.id));
-      for (const odr::Signal& s : r.signals)
-        if (!signals_.insert(s.id).second)
-          bad(s.source_line, "<signal> attribute 'id' repeats an earlier signal's: " + q(s.id));
+      index_own_ids(i, r.signals, ToleratedFault::Kind::kRepeatedSignal, "signal", &signals_);
+      index_own_ids(i, r.objects, ToleratedFault::Kind::kRepeatedObject, "object", nullptr);
     }
     for (const odr::Junction& j : doc_.junctions)
       if (!junctions_.emplace(j.id, &j).second)
@@ -205,14 +249,26 @@ class Checker {
     return c == odr::ContactPoint::kEnd ? road.sections.back() : road.sections.front();
   }
 
-  void check_lane_target(const odr::LaneSection& target, int lane_id, int line,
-                         const std::string& what, const std::string& target_road) const {
-    if (lane_id == 0 || !find_odr_lane(target, lane_id))
-      bad(line, what + " names lane " + std::to_string(lane_id) + ", which road " + q(target_road) +
-                    " does not have there");
+  // The <predecessor> (pred) or <successor> of lane `lane` of section `section` of road `road`
+  // must name a lane of `target`, a section of `target_road`.
+  void check_lane_link(std::size_t road, std::size_t section, const odr::Lane& lane, bool pred,
+                       const odr::LaneSection& target, int line, const std::string& what,
+                       const std::string& target_road) const {
+    const int lane_id = pred ? lane.predecessor : lane.successor;
+    if (lane_id != 0 && find_odr_lane(target, lane_id)) return;
+    ToleratedFault f;
+    f.kind = ToleratedFault::Kind::kLaneLink;
+    f.road = road;
+    f.section = section;
+    f.lane = lane.id;
+    f.predecessor = pred;
+    tolerate(std::move(f), line,
+             what + " names lane " + std::to_string(lane_id) + ", which road " + q(target_road) +
+                 " does not have there");
   }
 
-  void check_links(const odr::Road& road) const {
+  void check_links(std::size_t r) const {
+    const odr::Road& road = doc_.roads[r];
     const odr::Link* links[] = {&road.predecessor, &road.successor};
     for (const odr::Link* link : links) {
       if (!link->present) continue;
@@ -226,17 +282,16 @@ class Checker {
         continue;
       }
       const odr::Road* other = road_named(*link, line, what);
-      const odr::LaneSection& mine = pred ? road.sections.front() : road.sections.back();
+      const std::size_t k = pred ? 0 : road.sections.size() - 1;
       const odr::LaneSection& theirs = contact_section(*other, link->contact);
-      for (const auto* side : {&mine.left, &mine.right})
+      for (const auto* side : {&road.sections[k].left, &road.sections[k].right})
         for (const odr::Lane& lane : *side) {
           const bool has = pred ? lane.has_predecessor : lane.has_successor;
           if (has)
-            check_lane_target(theirs, pred ? lane.predecessor : lane.successor,
-                              lane.source_line ? lane.source_line : line,
-                              "<lane> " + std::to_string(lane.id) + " of road " + q(road.id) +
-                                  ": its <" + (pred ? "predecessor" : "successor") + ">",
-                              other->id);
+            check_lane_link(r, k, lane, pred, theirs, lane.source_line ? lane.source_line : line,
+                            "<lane> " + std::to_string(lane.id) + " of road " + q(road.id) +
+                                ": its <" + (pred ? "predecessor" : "successor") + ">",
+                            other->id);
         }
     }
     for (std::size_t k = 0; k < road.sections.size(); ++k)
@@ -244,16 +299,18 @@ class Checker {
         for (const odr::Lane& lane : *side) {
           const std::string what = "<lane> " + std::to_string(lane.id) + " of road " + q(road.id);
           if (k > 0 && lane.has_predecessor)
-            check_lane_target(road.sections[k - 1], lane.predecessor, lane.source_line,
-                              what + ": its <predecessor> in the previous section", road.id);
+            check_lane_link(r, k, lane, true, road.sections[k - 1], lane.source_line,
+                            what + ": its <predecessor> in the previous section", road.id);
           if (k + 1 < road.sections.size() && lane.has_successor)
-            check_lane_target(road.sections[k + 1], lane.successor, lane.source_line,
-                              what + ": its <successor> in the next section", road.id);
+            check_lane_link(r, k, lane, false, road.sections[k + 1], lane.source_line,
+                            what + ": its <successor> in the next section", road.id);
         }
   }
 
-  void check_junction(const odr::Junction& j) const {
-    for (const odr::Connection& c : j.connections) {
+  void check_junction(std::size_t junction) const {
+    const odr::Junction& j = doc_.junctions[junction];
+    for (std::size_t ci = 0; ci < j.connections.size(); ++ci) {
+      const odr::Connection& c = j.connections[ci];
       const int line = c.source_line ? c.source_line : j.source_line;
       const std::string what = "<connection> " + q(c.id) + " of junction " + q(j.id);
       auto in = roads_.find(c.incoming_road);
@@ -264,8 +321,14 @@ class Checker {
         bad(line, what + ": attribute 'connectingRoad' names no road: " + q(c.connecting_road));
       const odr::Road& incoming = *in->second;
       const odr::LaneSection& to_sec = contact_section(*conn->second, c.contact);
-      for (const odr::LaneLink& l : c.lane_links) {
+      for (std::size_t li = 0; li < c.lane_links.size(); ++li) {
+        const odr::LaneLink& l = c.lane_links[li];
         const int ll = l.source_line ? l.source_line : line;
+        ToleratedFault f;
+        f.kind = ToleratedFault::Kind::kJunctionLaneLink;
+        f.junction = junction;
+        f.connection = ci;
+        f.index = li;
         const bool at_start = incoming.predecessor.present && incoming.predecessor.id == j.id &&
                               incoming.predecessor.type == odr::ElementType::kJunction;
         const bool at_end = incoming.successor.present && incoming.successor.id == j.id &&
@@ -275,13 +338,15 @@ class Checker {
         const bool found = l.from != 0 && ((at_start && in_first) || (at_end && in_last) ||
                                            (!at_start && !at_end && (in_first || in_last)));
         if (!found)
-          bad(ll, "<laneLink> of " + what + ": attribute 'from' names lane " +
-                      std::to_string(l.from) + ", which road " + q(incoming.id) +
-                      " does not have at the junction");
+          tolerate(f, ll,
+                   "<laneLink> of " + what + ": attribute 'from' names lane " +
+                       std::to_string(l.from) + ", which road " + q(incoming.id) +
+                       " does not have at the junction");
         if (l.to == 0 || !find_odr_lane(to_sec, l.to))
-          bad(ll, "<laneLink> of " + what + ": attribute 'to' names lane " + std::to_string(l.to) +
-                      ", which road " + q(conn->second->id) +
-                      " does not have at its contact point");
+          tolerate(f, ll,
+                   "<laneLink> of " + what + ": attribute 'to' names lane " + std::to_string(l.to) +
+                       ", which road " + q(conn->second->id) +
+                       " does not have at its contact point");
       }
     }
     for (const odr::JunctionController& c : j.controllers)
@@ -293,6 +358,7 @@ class Checker {
 
   const odr::Document& doc_;
   const std::string& source_;
+  std::vector<ToleratedFault>* tolerated_;
   std::unordered_map<std::string, const odr::Road*> roads_;
   std::unordered_map<std::string, const odr::Junction*> junctions_;
   std::unordered_set<std::string> signals_, controllers_;
@@ -300,8 +366,9 @@ class Checker {
 
 }  // namespace
 
-void check_document(const odr::Document& doc, const std::string& source_name) {
-  Checker(doc, source_name).run();
+void check_document(const odr::Document& doc, const std::string& source_name,
+                    std::vector<ToleratedFault>* tolerated) {
+  Checker(doc, source_name, tolerated).run();
 }
 
 }  // namespace e2e::map

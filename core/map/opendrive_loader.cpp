@@ -427,15 +427,27 @@ class Loader {
 
 }  // namespace
 
-odr::Document parse_opendrive(std::string_view xml, const std::string& source_name) {
+odr::Document parse_opendrive(std::string_view xml, const std::string& source_name,
+                              const LoadOptions& options, std::vector<std::string>* warnings) {
   odr::Document doc = Loader(xml, source_name).run();
+  if (options.strict) {
+    check_document(doc, source_name);
+    return doc;
+  }
+  std::vector<ToleratedFault> faults;
+  check_document(doc, source_name, &faults);
+  if (faults.empty()) return doc;
+  std::vector<std::string> repaired = repair_document(doc, faults, source_name);
+  // A repair must not let anything past the checks: the mended document passes them all.
   check_document(doc, source_name);
+  if (warnings) warnings->insert(warnings->end(), repaired.begin(), repaired.end());
   return doc;
 }
 
-odr::Document load_opendrive_file(const std::string& path) {
+odr::Document load_opendrive_file(const std::string& path, const LoadOptions& options,
+                                  std::vector<std::string>* warnings) {
   std::string text = read_file(path);
-  return parse_opendrive(text, std::filesystem::path(path).filename().string());
+  return parse_opendrive(text, std::filesystem::path(path).filename().string(), options, warnings);
 }
 
 }  // namespace e2e::map

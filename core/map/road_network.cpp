@@ -73,11 +73,13 @@ double lane_dist_at(const Lane& lane, double s) {
   return lerp(smp[i].dist, smp[i + 1].dist, fraction(smp[i].s, smp[i + 1].s, s));
 }
 
-RoadNetwork::RoadNetwork(odr::Document doc, const std::string& source_name) {
+RoadNetwork::RoadNetwork(odr::Document doc, const std::string& source_name,
+                         std::vector<std::string> warnings) {
   check_document(doc, source_name);
   auto d = std::make_shared<Data>();
   d->doc = std::move(doc);
   d->source_name = source_name;
+  d->warnings = std::move(warnings);
   for (std::size_t i = 0; i < d->doc.roads.size(); ++i)
     d->road_by_id.emplace(d->doc.roads[i].id, static_cast<int>(i));
   for (std::size_t i = 0; i < d->doc.junctions.size(); ++i)
@@ -95,8 +97,11 @@ RoadNetwork::RoadNetwork(odr::Document doc, const std::string& source_name) {
   data_ = std::move(d);
 }
 
-RoadNetwork RoadNetwork::load(const std::string& path) {
-  return RoadNetwork(load_opendrive_file(path), std::filesystem::path(path).filename().string());
+RoadNetwork RoadNetwork::load(const std::string& path, const LoadOptions& options) {
+  std::vector<std::string> warnings;
+  odr::Document doc = load_opendrive_file(path, options, &warnings);
+  return RoadNetwork(std::move(doc), std::filesystem::path(path).filename().string(),
+                     std::move(warnings));
 }
 
 const odr::Document& RoadNetwork::document() const {
@@ -104,6 +109,9 @@ const odr::Document& RoadNetwork::document() const {
 }
 const std::string& RoadNetwork::source_name() const {
   return data_->source_name;
+}
+const std::vector<std::string>& RoadNetwork::warnings() const {
+  return data_->warnings;
 }
 
 int RoadNetwork::road_index(std::string_view id) const {

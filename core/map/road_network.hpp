@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "core/map/odr_model.hpp"
+#include "core/map/opendrive_loader.hpp"
 
 namespace e2e::map {
 
@@ -195,13 +196,18 @@ struct Connectivity {
 class RoadNetwork {
  public:
   // Checks the document (check_document) and derives everything; Error(kFormat) on an
-  // inconsistent document. `source_name` prefixes error messages.
-  explicit RoadNetwork(odr::Document doc, const std::string& source_name = "document");
+  // inconsistent document. `source_name` prefixes error messages. `warnings` are what the loader
+  // repaired in the document (parse_opendrive), kept for warnings().
+  explicit RoadNetwork(odr::Document doc, const std::string& source_name = "document",
+                       std::vector<std::string> warnings = {});
   // load_opendrive_file + construction.
-  static RoadNetwork load(const std::string& path);
+  static RoadNetwork load(const std::string& path, const LoadOptions& options = {});
 
   const odr::Document& document() const;
   const std::string& source_name() const;
+  // What the loader repaired in the file, one line each ("<file>:<line>: <fault>; <what was
+  // done>"); empty for a file without such faults and for documents built in code.
+  const std::vector<std::string>& warnings() const;
 
   // Roads and junctions by their id in the file; -1 when there is none.
   int road_index(std::string_view id) const;

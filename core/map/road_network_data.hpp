@@ -30,6 +30,7 @@ struct RoadNetwork::Data {
 
   odr::Document doc;
   std::string source_name;
+  std::vector<std::string> warnings;
   std::unordered_map<std::string_view, int> road_by_id, junction_by_id;
   std::vector<ReferenceLine> ref_lines;             // per road
   std::vector<std::vector<SectionLanes>> sections;  // per road, per section

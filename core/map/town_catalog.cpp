@@ -33,7 +33,8 @@ bool looks_like_path(const std::string& name) {
 
 }  // namespace
 
-odr::Document town_document(const std::string& name) {
+odr::Document town_document(const std::string& name, const LoadOptions& options,
+                            std::vector<std::string>* warnings) {
   if (const auto builtin = builtin_town(name)) return generate_town(builtin->spec, builtin->seed);
   if (name.rfind("gen:", 0) == 0) {
     const std::uint64_t seed = parse_seed(name);
@@ -43,16 +44,18 @@ odr::Document town_document(const std::string& name) {
     if (!std::filesystem::is_regular_file(name)) {
       fail(ErrorCode::kIo, "town file '" + name + "' does not exist or is not a file");
     }
-    return load_opendrive_file(name);
+    return load_opendrive_file(name, options, warnings);
   }
   fail(ErrorCode::kInvalidArg, "unknown town '" + name + "': " + kValidNames);
 }
 
-RoadNetwork open_town(const std::string& name) {
+RoadNetwork open_town(const std::string& name, const LoadOptions& options) {
   // A file is named by its base name, as the loader's messages name it.
   const bool file = !builtin_town(name) && name.rfind("gen:", 0) != 0;
-  return RoadNetwork(town_document(name),
-                     file ? std::filesystem::path(name).filename().string() : name);
+  std::vector<std::string> warnings;
+  odr::Document doc = town_document(name, options, &warnings);
+  return RoadNetwork(std::move(doc), file ? std::filesystem::path(name).filename().string() : name,
+                     std::move(warnings));
 }
 
 }  // namespace e2e::map

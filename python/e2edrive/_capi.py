@@ -64,7 +64,12 @@ class MapInfo(C.Structure):
                 ('driving_lanes', C.c_uint32), ('traffic_lights', C.c_uint32),
                 ('speed_signs', C.c_uint32), ('lane_length_m', C.c_double),
                 ('min_x', C.c_double), ('min_y', C.c_double), ('max_x', C.c_double),
-                ('max_y', C.c_double)]
+                ('max_y', C.c_double), ('warnings', C.c_uint32)]
+
+
+class MapLoadParams(C.Structure):
+    # typedef struct e2e_map_load_params {...} e2e_map_load_params_t;
+    _fields_ = [('struct_size', C.c_uint32), ('strict', C.c_int32)]
 
 
 class Location(C.Structure):
@@ -107,10 +112,19 @@ def _declare_map(lib):
     _fn(lib, 'e2e_map_load', c_status, C.c_char_p, P(VP))
     # e2e_status_t e2e_map_load_xodr_string(const char* xml, size_t len, const char* source_name, e2e_map_t** out);
     _fn(lib, 'e2e_map_load_xodr_string', c_status, C.c_char_p, S, C.c_char_p, P(VP))
+    # e2e_status_t e2e_map_load_default_params(e2e_map_load_params_t* params);
+    _fn_defaults(lib, 'e2e_map_load_default_params', MapLoadParams)
+    # e2e_status_t e2e_map_load_with_params(const char* town, const e2e_map_load_params_t* params, e2e_map_t** out);
+    _fn(lib, 'e2e_map_load_with_params', c_status, C.c_char_p, P(MapLoadParams), P(VP))
+    # e2e_status_t e2e_map_load_xodr_string_with_params(const char* xml, size_t len, const char* source_name, const e2e_map_load_params_t* params, e2e_map_t** out);
+    _fn(lib, 'e2e_map_load_xodr_string_with_params', c_status, C.c_char_p, S, C.c_char_p,
+        P(MapLoadParams), P(VP))
     # e2e_status_t e2e_map_destroy(e2e_map_t* map);
     _fn(lib, 'e2e_map_destroy', c_status, VP)
     # e2e_status_t e2e_map_get_info(const e2e_map_t* map, e2e_map_info_t* out);
     _fn(lib, 'e2e_map_get_info', c_status, VP, P(MapInfo))
+    # e2e_status_t e2e_map_warning(const e2e_map_t* map, uint32_t index, char* buf, size_t cap, size_t* needed);
+    _fn(lib, 'e2e_map_warning', c_status, VP, C.c_uint32, C.c_char_p, S, P(S))
     # e2e_status_t e2e_map_locate(const e2e_map_t* map, double x, double y, double yaw, e2e_location_t* out);
     _fn(lib, 'e2e_map_locate', c_status, VP, D, D, D, P(Location))
     # e2e_status_t e2e_map_locate_many(const e2e_map_t* map, const double* xyyaw, size_t n, e2e_location_t* out);

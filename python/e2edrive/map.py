@@ -16,39 +16,70 @@ def _struct(cls):
     return v
 
 
+def _load_params(lib, strict):
+    p = _struct(_capi.MapLoadParams)
+    check(lib.e2e_map_load_default_params(C.byref(p)))
+    p.strict = 1 if strict else 0
+    return p
+
+
 class Map(Handle):
-    """A road network: Map('town1'), Map('town2'), Map('gen:42') or Map('path/to/Town01.xodr')."""
+    """A road network: Map('town1'), Map('town2'), Map('gen:42') or Map('path/to/Town01.xodr').
+
+    Faults that real maps carry and other loaders read past (a lane link naming a lane that the
+    linked section or road lacks, an id repeated among one road's signals or objects) are repaired
+    and listed in `warnings`; with strict=True they raise E2EError (E2E_ERR_FORMAT) instead."""
     _destroy = 'e2e_map_destroy'
 
-    def __init__(self, town='town1'):
+    def __init__(self, town='town1', strict=False):
         from ._lib import load
         lib = load()
         out = C.c_void_p()
-        check(lib.e2e_map_load(str(town).encode(), C.byref(out)))
+        params = _load_params(lib, strict)
+        check(lib.e2e_map_load_with_params(str(town).encode(), C.byref(params), C.byref(out)))
         super().__init__(out)
         self.name = str(town)
 
     @classmethod
-    def from_xodr_string(cls, xml, source_name='<string>'):
+    def from_xodr_string(cls, xml, source_name='<string>', strict=False):
         """A map from OpenDRIVE text (str or bytes)."""
         from ._lib import load
         lib = load()
         data = xml.encode() if isinstance(xml, str) else bytes(xml)
         out = C.c_void_p()
-        check(lib.e2e_map_load_xodr_string(data, len(data), source_name.encode(), C.byref(out)))
+        params = _load_params(lib, strict)
+        check(lib.e2e_map_load_xodr_string_with_params(data, len(data), source_name.encode(),
+                                                       C.byref(params), C.byref(out)))
         self = cls.__new__(cls)
         Handle.__init__(self, out)
         self.name = source_name
         return self
 
-    def info(self):
-        """{"roads", "junctions", "driving_lanes", "lane_length_m", "traffic_lights", "speed_signs",
-        "bounds": [min_x, min_y, max_x, max_y]}"""
+    def _info(self):
         i = _struct(_capi.MapInfo)
         check(self._lib.e2e_map_get_info(self, C.byref(i)))
+        return i
+
+    def info(self):
+        """{"roads", "junctions", "driving_lanes", "lane_length_m", "traffic_lights", "speed_signs",
+        "bounds": [min_x, min_y, max_x, max_y], "warnings": [...]}"""
+        i = self._info()
         return {'roads': i.roads, 'junctions': i.junctions, 'driving_lanes': i.driving_lanes,
                 'lane_length_m': i.lane_length_m, 'traffic_lights': i.traffic_lights,
-                'speed_signs': i.speed_signs, 'bounds': [i.min_x, i.min_y, i.max_x, i.max_y]}
+                'speed_signs': i.speed_signs, 'bounds': [i.min_x, i.min_y, i.max_x, i.max_y],
+                'warnings': self.warnings}
+
+    @property
+    def warnings(self):
+        """What the loader repaired, one str each: "<file>:<line>: <fault>; <what was done>"."""
+        out = []
+        needed = C.c_size_t()
+        for k in range(self._info().warnings):
+            check(self._lib.e2e_map_warning(self, k, None, 0, C.byref(needed)))
+            buf = C.create_string_buffer(needed.value)
+            check(self._lib.e2e_map_warning(self, k, buf, needed.value, C.byref(needed)))
+            out.append(buf.value.decode('utf-8', 'replace'))
+        return out
 
     def road_id(self, road_index):
         needed = C.c_size_t()

@@ -50,6 +50,7 @@ TEST(DefaultParams, EveryStructIsFilledToTheCallersSizeOnly) {
   CHECK_DEFAULTS(e2e_world_default_params, e2e_world_params_t);
   CHECK_DEFAULTS(e2e_step_many_default_params, e2e_step_many_params_t);
   CHECK_DEFAULTS(e2e_map_draw_default_params, e2e_map_draw_params_t);
+  CHECK_DEFAULTS(e2e_map_load_default_params, e2e_map_load_params_t);
   CHECK_DEFAULTS(e2e_route_follower_default_params, e2e_route_follower_params_t);
   CHECK_DEFAULTS(e2e_model_default_params, e2e_model_params_t);
   CHECK_DEFAULTS(e2e_train_default_params, e2e_train_params_t);

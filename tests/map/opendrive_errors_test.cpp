@@ -1,8 +1,12 @@
 // Every malformed input the loader refuses: the error code and a message that names the source,
 // the line and the element or attribute. Each case mutates the valid mini town in one place.
+// Strict loading refuses them all; the default loading repairs the faults that other loaders read
+// past (kTolerated) with that message as a warning, and refuses the rest with the same error.
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
+#include <vector>
 
 #include "core/base/error.hpp"
 #include "core/map/opendrive_loader.hpp"
@@ -27,15 +31,22 @@ int line_of(const std::string& text, const std::string& needle) {
          static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
 }
 
-std::string error_of(const std::string& xml, ErrorCode* code) {
+std::string error_of(const std::string& xml, ErrorCode* code, const LoadOptions& options = {},
+                     std::vector<std::string>* warnings = nullptr) {
   try {
-    RoadNetwork net(parse_opendrive(xml, "bad.xodr"), "bad.xodr");
+    RoadNetwork net(parse_opendrive(xml, "bad.xodr", options, warnings), "bad.xodr");
   } catch (const Error& e) {
     *code = e.code();
     return e.what();
   }
   return "";
 }
+
+const std::set<std::string> kTolerated = {
+    "LaneLinkToMissingLaneOfLinkedRoad", "LaneLinkToMissingLaneOfNextSection",
+    "LaneLinkFromMissingLane",           "LaneLinkToMissingLane",
+    "RepeatedSignalIdOnOneRoad",         "RepeatedObjectIdOnOneRoad",
+};
 
 const Case kCases[] = {
     {"MissingAttribute", R"(hdg="0" length="50"><line/>)", R"(hdg="0"><line/>)",
@@ -151,22 +162,61 @@ const Case kCases[] = {
     {"DuplicateRoadId", R"(<road name="e" length="50" id="e")",
      R"(<road name="e" length="50" id="a")", R"(<road name="e")",
      "<road> attribute 'id' repeats an earlier road's: \"a\""},
+    {"RepeatedSignalIdOnOneRoad", R"(<signal name="Signal_3Light_Post01")",
+     R"(<signal name="again" id="s50" s="20" t="-6" type="274" value="30" unit="km/h"/>
+      <signal name="Signal_3Light_Post01")",
+     R"(<signal name="again")",
+     "<signal> of road \"a\": attribute 'id' repeats that of the signal at line 43 on the same "
+     "road: \"s50\""},
+    {"RepeatedSignalIdAcrossRoads", R"(<objects>
+      <object id="o20")",
+     R"(<signals><signal name="elsewhere" id="s50" s="5" t="-6"/></signals>
+    <objects>
+      <object id="o20")",
+     R"(<signal name="elsewhere")", "<signal> attribute 'id' repeats an earlier signal's: \"s50\""},
+    {"RepeatedObjectIdOnOneRoad", R"(<object id="o20" name="Speed_20")",
+     R"(<object id="o20" name="Pole" s="20" t="5"/>
+      <object id="o20" name="Speed_20")",
+     R"(name="Speed_20")",
+     "<object> of road \"b\": attribute 'id' repeats that of the object at line 114 on the same "
+     "road: \"o20\""},
 };
 
 class OpenDriveErrors : public ::testing::TestWithParam<Case> {};
 
-TEST_P(OpenDriveErrors, NamesLineAndElement) {
-  const Case& c = GetParam();
+std::string mutated(const Case& c) {
   std::string xml = test::mini_town_xml();
   const std::size_t pos = xml.find(c.from);
-  ASSERT_NE(pos, std::string::npos) << c.from;
-  xml.replace(pos, std::string(c.from).size(), c.to);
+  EXPECT_NE(pos, std::string::npos) << c.from;
+  if (pos != std::string::npos) xml.replace(pos, std::string(c.from).size(), c.to);
+  return xml;
+}
+
+TEST_P(OpenDriveErrors, NamesLineAndElement) {
+  const Case& c = GetParam();
+  const std::string xml = mutated(c);
   const int line = line_of(xml, c.at);
   ASSERT_GT(line, 0) << c.at;
   ErrorCode code = ErrorCode::kInternal;
-  const std::string message = error_of(xml, &code);
+  const std::string message = error_of(xml, &code, LoadOptions{.strict = true});
   EXPECT_EQ(code, ErrorCode::kFormat) << message;
   EXPECT_EQ(message, "bad.xodr:" + std::to_string(line) + ": " + c.message);
+}
+
+TEST_P(OpenDriveErrors, ToleratedFaultsAreWarningsOfTheSameMessage) {
+  const Case& c = GetParam();
+  const std::string xml = mutated(c);
+  const std::string expected = "bad.xodr:" + std::to_string(line_of(xml, c.at)) + ": " + c.message;
+  ErrorCode code = ErrorCode::kInternal;
+  std::vector<std::string> warnings;
+  const std::string message = error_of(xml, &code, {}, &warnings);
+  if (!kTolerated.count(c.name)) {
+    EXPECT_EQ(message, expected);
+    return;
+  }
+  EXPECT_EQ(message, "");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind(expected + "; ", 0), 0u) << warnings[0];
 }
 
 INSTANTIATE_TEST_SUITE_P(Map, OpenDriveErrors, ::testing::ValuesIn(kCases),

@@ -24,12 +24,33 @@ typedef enum e2e_hlc {
 } e2e_hlc_t;
 
 /* town: "town1" (training), "town2" (testing), "gen:<seed>" (a generated town) or a path to an
- * OpenDRIVE file. A malformed file is E2E_ERR_FORMAT with file, line and element in the message. */
+ * OpenDRIVE file. A malformed file is E2E_ERR_FORMAT with file, line and element in the message.
+ * The faults that real maps carry and other loaders (libOpenDRIVE, esmini) read past are repaired
+ * instead, each with a warning (e2e_map_warning): a lane link naming a lane that the linked lane
+ * section or road does not have is dropped, and of signals (or objects) of one road sharing an id
+ * only the first is kept. A map whose driving lanes would keep no lane link is still an error. */
 E2E_API e2e_status_t e2e_map_load(const char* town, e2e_map_t** out);
 /* OpenDRIVE text in memory; source_name is used in error messages (may be NULL). */
 E2E_API e2e_status_t e2e_map_load_xodr_string(const char* xml, size_t len, const char* source_name,
                                               e2e_map_t** out);
 E2E_API e2e_status_t e2e_map_destroy(e2e_map_t* map);
+
+typedef struct e2e_map_load_params {
+  uint32_t struct_size;
+  int32_t strict; /* default 0; 1: the faults repaired by default are E2E_ERR_FORMAT instead */
+} e2e_map_load_params_t;
+
+E2E_API e2e_status_t e2e_map_load_default_params(e2e_map_load_params_t* params);
+E2E_API e2e_status_t e2e_map_load_default_params_sized(e2e_map_load_params_t* params, size_t size);
+#define e2e_map_load_default_params(params) \
+  e2e_map_load_default_params_sized((params), sizeof(*(params)))
+/* e2e_map_load and e2e_map_load_xodr_string with load parameters (NULL: the defaults). */
+E2E_API e2e_status_t e2e_map_load_with_params(const char* town, const e2e_map_load_params_t* params,
+                                              e2e_map_t** out);
+E2E_API e2e_status_t e2e_map_load_xodr_string_with_params(const char* xml, size_t len,
+                                                          const char* source_name,
+                                                          const e2e_map_load_params_t* params,
+                                                          e2e_map_t** out);
 
 typedef struct e2e_map_info {
   uint32_t struct_size;
@@ -40,10 +61,16 @@ typedef struct e2e_map_info {
   uint32_t speed_signs;    /* speed-limit signs and objects */
   double lane_length_m;    /* total centre-line length of driving lanes, junction lanes included */
   double min_x, min_y, max_x, max_y;
+  uint32_t warnings; /* faults the loader repaired; e2e_map_warning reads each */
 } e2e_map_info_t;
 
 /* out->struct_size must be set by the caller (sizeof(e2e_map_info_t)). */
 E2E_API e2e_status_t e2e_map_get_info(const e2e_map_t* map, e2e_map_info_t* out);
+/* Warning `index` (below info.warnings, in the order found) into buf (size query: buf NULL): one
+ * line "<file>:<line>: <the fault, naming road, lane or id>; <what was done>", the fault worded as
+ * strict loading refuses it. An index beyond them is E2E_ERR_INVALID_ARG. */
+E2E_API e2e_status_t e2e_map_warning(const e2e_map_t* map, uint32_t index, char* buf, size_t cap,
+                                     size_t* needed);
 
 /* Where a pose is on the map. */
 typedef struct e2e_location {

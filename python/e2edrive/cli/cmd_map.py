@@ -1,8 +1,11 @@
 """./e2e map info|locate|route|export|draw TOWN: the road network from the command line.
-TOWN is town1, town2, gen:<seed> or a path to an OpenDRIVE (.xodr) file."""
+TOWN is town1, town2, gen:<seed> or a path to an OpenDRIVE (.xodr) file. Faults in a file that
+other loaders read past (a lane link to a lane that does not exist, an id repeated among one
+road's signals or objects) are repaired, each with a warning on stderr; --strict refuses them."""
 import csv
 import json
 import math
+import sys
 
 from ..map import Map
 from .usage import UsageError
@@ -48,6 +51,11 @@ def register(sub):
                    help='pixels per metre (default 4)')
     q.set_defaults(func=run_draw)
 
+    for q in msub.choices.values():
+        q.add_argument('--strict', action='store_true',
+                       help='refuse a file with faults that are otherwise repaired with a '
+                            'warning (dangling lane links, ids repeated on a road)')
+
 
 def parse_floats(text, what, counts):
     try:
@@ -71,9 +79,20 @@ def _dump(obj, as_json):
             print(item)
 
 
+def _open(args):
+    """The map of args.town, its warnings on stderr, one line each."""
+    m = Map(args.town, strict=args.strict)
+    for w in m.warnings:
+        print('e2e map: warning: %s' % w, file=sys.stderr)
+    return m
+
+
 def run_info(args):
-    with Map(args.town) as m:
-        _dump(m.info(), args.json)
+    with _open(args) as m:
+        info = m.info()
+        if not args.json:
+            info['warnings'] = len(info['warnings'])  # the lines themselves went to stderr
+        _dump(info, args.json)
 
 
 def _read_points(path):
@@ -89,7 +108,7 @@ def _read_points(path):
 
 
 def run_locate(args):
-    with Map(args.town) as m:
+    with _open(args) as m:
         if args.points:
             _dump(m.locate_many(_read_points(args.points)), args.json)
             return 0
@@ -112,7 +131,7 @@ def _route(m, args):
 
 
 def run_route(args):
-    with Map(args.town) as m:
+    with _open(args) as m:
         r = _route(m, args)
         out = {'length_m': r.length_m, 'commands': r.commands, 'maneuvers': r.maneuvers()}
         if args.json:
@@ -125,13 +144,13 @@ def run_route(args):
 
 
 def run_export(args):
-    with Map(args.town) as m:
+    with _open(args) as m:
         m.export_xodr(args.out)
     print(args.out)
 
 
 def run_draw(args):
-    with Map(args.town) as m:
+    with _open(args) as m:
         route = None
         if args.route == 'default':
             route = m.default_route()
