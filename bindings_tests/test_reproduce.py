@@ -164,7 +164,7 @@ def test_extra_training_towns_are_recorded_and_linked_into_one_recording(tmp_pat
     out.mkdir()
     legacy = {k: v for k, v in old.items()
               if k not in ('extra_train_towns', 'extra_observations', 'large_steer',
-                           'lstm_freeze_features')}
+                           'lstm_freeze_features', 'keyframe_copies')}
     (out / 'reproduce.json').write_text(json.dumps({'config': legacy}))
     _check_out(str(out), old)
 
@@ -179,6 +179,7 @@ def test_multitown_trains_the_cnn_lstm_head_on_the_cnns_frozen_convolutions(tmp_
     for scale, frozen in (('multitown', True), ('medium', False), ('tiny', False)):
         config = make_config(scale)
         assert config['lstm_freeze_features'] is frozen
+        assert config['keyframe_copies'] == (3 if frozen else 0)
         stages = _Stages(str(tmp_path / scale), config, 2, 2, lambda line: None, None)
         stages.train('cnn_lstm')
         stages.train('cnn')

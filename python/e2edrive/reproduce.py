@@ -48,13 +48,17 @@ SCALES = {
     # too (large_steer 0.3), 3 CNN epochs and the CNN-LSTM for 2 on shared frames, its head only
     # on the CNN's frozen convolutions (dense1 from the CNN too): in results/multitown that gave
     # the lowest validation loss of any model (0.0047 against 0.0053 for the whole model trained
-    # from the same warm start) in 10 minutes an epoch instead of 23.
+    # from the same warm start) in 10 minutes an epoch instead of 23; its windows where the
+    # expert's command changes copied 3 times more (keyframes, against the copycat shortcut of
+    # a model with a history): 43% of town2's route instead of 26%, catastrophic failures 0.3
+    # per run instead of 1.5.
     # The generated towns give junctions whose pictures differ while the commands mean the same:
     # the CNN so trained followed the unseen town's commands where town1's data alone did not.
     'multitown': dict(train_observations=30000, test_observations=4000, cnn_epochs=3,
                       lstm_epochs=2, runs=10, time_limit_s=0.0, train_vehicles=20,
                       test_vehicles=15, frame_stride=2, lstm_init_from_cnn=True,
                       shared_frames=True, large_steer=0.3, lstm_freeze_features=True,
+                      keyframe_copies=3,
                       extra_train_towns=['gen:1', 'gen:2', 'gen:3', 'gen:4', 'gen:5'],
                       extra_observations=6000),
     'paper': dict(train_observations=117889, test_observations=23173, cnn_epochs=100,
@@ -73,7 +77,10 @@ COMMON = dict(weathers=list(PAPER_WEATHERS), noise=0.2, recovery=0.2, episode_fr
               extra_train_towns=[], extra_observations=0, large_steer=0.4,
               # The CNN-LSTM's head only, on the warm start's frozen convolutions (train
               # --init-all --freeze-features); needs lstm_init_from_cnn.
-              lstm_freeze_features=False)
+              lstm_freeze_features=False,
+              # Extra copies of the CNN-LSTM windows whose expert label changes (prepare
+              # --keyframe-copies); the CNN's samples are not affected.
+              keyframe_copies=0)
 MODELS = ('cnn', 'cnn_lstm')
 AGENTS = ('autopilot',) + MODELS
 ROW_NAMES = {'autopilot': 'Autopilot (ours)', 'cnn': 'CNN (ours)', 'cnn_lstm': 'CNN-LSTM (ours)'}
@@ -126,7 +133,7 @@ def _identity(config):
 # Settings added after runs were committed, with the value those runs had: a reproduce.json
 # without one of them means that value.
 _ADDED_SETTINGS = {'shared_frames': False, 'extra_train_towns': [], 'extra_observations': 0,
-                   'large_steer': 0.4, 'lstm_freeze_features': False}
+                   'large_steer': 0.4, 'lstm_freeze_features': False, 'keyframe_copies': 0}
 
 
 def _check_out(out, config):
@@ -225,7 +232,8 @@ class _Stages:
         # no balancing (noisy frames stay out: their labels are not what the expert did there).
         test_options = dict(augment=False, small_steer_keep=1.0, large_steer_copies=0,
                             balance_hlc=False, stationary_keep=1.0)
-        train_options = dict(large_steer=self.config['large_steer'])
+        train_options = dict(large_steer=self.config['large_steer'],
+                             keyframe_copies=self.config['keyframe_copies'])
         for name, options in (('train', train_options), ('test', test_options)):
             out = self.path('data', '%s_set' % name)
             set_json = os.path.join(out, 'set.json')
