@@ -99,6 +99,34 @@ def test_an_interrupted_round_resumes_to_the_same_result(start, uninterrupted, t
         run_micro(start, b, epochs=2)
 
 
+def test_freeze_features_fine_tunes_the_head_only(start, uninterrupted, tmp_path):
+    out = tmp_path / 'frozen'
+    run_micro(start, out, freeze_features=True)
+    run = json.loads((out / 'cnn' / 'round_1' / 'run' / 'train.json').read_text())
+    assert run['identity']['freeze_features'] == '1' and run['identity']['init_all'] == '1'
+    import numpy as np
+    from e2edrive.model import Model
+    weights = []
+    for i, path in enumerate((start / 'run' / 'best.e2e', out / 'cnn' / 'round_1' / 'run' /
+                              'best.e2e')):
+        with Model.load(str(path)) as m:
+            m.export_npz(str(tmp_path / ('w%d.npz' % i)))
+        weights.append(dict(np.load(str(tmp_path / ('w%d.npz' % i)))))
+    w0, w1 = weights
+    convs = [k for k in w0 if k.startswith('conv')]
+    assert convs and all((w0[k] == w1[k]).all() for k in convs)
+    assert any((w0[k] != w1[k]).any() for k in w0 if k not in convs)
+    # A run made before the setting existed resumes as a run without it.
+    a, _ = uninterrupted
+    stored = json.loads((a / 'dagger.json').read_text())
+    del stored['config']['freeze_features']
+    legacy = tmp_path / 'legacy'
+    legacy.mkdir()
+    (legacy / 'dagger.json').write_text(json.dumps(stored))
+    from e2edrive.dagger import _check_out
+    _check_out(str(legacy), json.loads((a / 'dagger.json').read_text())['config'])
+
+
 def test_bad_input_is_named(start, tmp_path):
     with pytest.raises(DaggerError, match='no such checkpoint'):
         dagger([str(tmp_path / 'missing.e2e')], out=str(tmp_path / 'x'))

@@ -52,10 +52,15 @@ DEFAULTS = dict(
     episode_frames=400,
     frame_stride=0,          # 0: the training recording's
     brake_threshold=0.4,
+    # Fine-tune the head only: the convolutional layers keep the start checkpoint's weights (as a
+    # head trained with train --freeze-features was; the whole model overfitted them there).
+    freeze_features=False,
     time_limit_s=0.0,        # per evaluation run (0: the benchmark's own, from the route)
     seed=0,
 )
 MODELS = ('cnn', 'cnn_lstm')
+# Settings added after runs were made, with the value those runs had.
+_ADDED_SETTINGS = {'freeze_features': False}
 
 
 class ConfigMismatch(ValueError):
@@ -261,7 +266,7 @@ class Dagger:
                            out=run, epochs=c['epochs'], seed=c['seed'] + r,
                            threads=self.threads, learning_rate=c['learning_rate'],
                            max_batches=c['max_batches'], init_from=self.checkpoint(r - 1),
-                           init_all=True,
+                           init_all=True, freeze_features=bool(c['freeze_features']),
                            resume=os.path.exists(os.path.join(run, 'train.json')))
 
     def evaluate(self, r, town):
@@ -331,6 +336,8 @@ def _check_out(out, identity):
     path = os.path.join(out, 'dagger.json')
     if os.path.exists(path):
         old = _read_json(path).get('config')
+        if isinstance(old, dict):  # settings added since, with the value runs before them had
+            old = dict(_ADDED_SETTINGS, **old)
         if old != identity:
             diff = sorted(k for k in set(old or {}) | set(identity)
                           if (old or {}).get(k) != identity.get(k))

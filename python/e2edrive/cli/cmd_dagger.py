@@ -43,6 +43,9 @@ def register(sub):
     p.add_argument('--jobs', type=int, default=0, help='collection workers (0: all cores)')
     p.add_argument('--threads', type=int, default=0, help='model threads (0: all cores)')
     p.add_argument('--json', action='store_true', help='print report.json instead of the tables')
+    p.add_argument('--freeze-features', action='store_true', default=None,
+                   help="fine-tune the head only: the convolutions keep the start checkpoint's "
+                        'weights (train --freeze-features)')
     for option, key, kind, text in SETTINGS:
         p.add_argument(option, dest=key, type=kind, default=None,
                        help='%s (default %s)' % (text, DEFAULTS[key]))
@@ -56,6 +59,7 @@ def log(line):
 def run(args):
     settings = {key: getattr(args, key) for _, key, _, _ in SETTINGS}
     settings['rounds'] = args.rounds
+    settings['freeze_features'] = args.freeze_features
     if args.jobs < 0 or args.threads < 0:
         raise UsageError('--jobs and --threads must be 0 (all cores) or more')
     try:
