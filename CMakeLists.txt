@@ -21,6 +21,16 @@ option(E2E_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(E2E_WERROR "Treat warnings as errors" OFF)
 option(E2E_BUILD_TESTS "Build the GoogleTest unit tests" ON)
 option(E2E_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# Use-after-destroy checks of the C ABI's handles (capi/src/handle_registry.hpp): on where bugs are
+# hunted (Debug, the sanitizer build), off in Release, whose calls then pay nothing for them. The
+# default is taken when the build folder is first configured; -DE2E_CHECK_HANDLES=ON|OFF overrides.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug" OR E2E_SANITIZE)
+  set(e2e_check_handles_default ON)
+else()
+  set(e2e_check_handles_default OFF)
+endif()
+option(E2E_CHECK_HANDLES "Check C ABI handles for use after destroy (default: Debug and E2E_SANITIZE)"
+       ${e2e_check_handles_default})
 
 set(E2E_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
                  -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)

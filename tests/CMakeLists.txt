@@ -29,6 +29,8 @@ e2e_test_layer(dataset e2e_data)
 e2e_test_layer(eval e2e_eval)
 e2e_test_layer(train e2e_train)
 e2e_test_layer(capi e2edrive)
+# The library's setting, so that capi/handle_checks_test.cpp skips where the checks are compiled out.
+target_compile_definitions(e2e_capi_tests PRIVATE E2E_CHECK_HANDLES=$<BOOL:${E2E_CHECK_HANDLES}>)
 
 # The public header must compile as strict C99 and link against the library alone.
 add_executable(e2e_c99_header_test capi/c99_header_test.c)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "capi/src/api_guard.hpp"
+#include "capi/src/handle_registry.hpp"
 #include "core/data/batch_reader.hpp"
 #include "e2e/e2e.h"
 
@@ -12,6 +13,7 @@ using e2e::ErrorCode;
 using e2e::fail;
 using e2e::capi::api_call;
 using e2e::capi::require_arg;
+using e2e::capi::require_handle;
 using e2e::capi::require_params;
 
 struct e2e_dataset {
@@ -81,17 +83,17 @@ E2E_API e2e_status_t e2e_dataset_create(const char* set_dir, const e2e_dataset_p
     auto ds = std::make_unique<e2e_dataset>();
     ds->set = e2e::data::load_training_set(set_dir, o.skip_bad);
     ds->reader = std::make_unique<e2e::data::BatchReader>(ds->set, o);
-    *out = ds.release();
+    *out = e2e::capi::adopt_handle(std::move(ds));
   });
 }
 
 E2E_API e2e_status_t e2e_dataset_destroy(e2e_dataset_t* dataset) {
-  return api_call("e2e_dataset_destroy", [&] { delete dataset; });
+  return api_call("e2e_dataset_destroy", [&] { e2e::capi::destroy_handle(dataset, "dataset"); });
 }
 
 E2E_API e2e_status_t e2e_dataset_get_info(const e2e_dataset_t* dataset, e2e_dataset_info_t* out) {
   return api_call("e2e_dataset_get_info", [&] {
-    require_arg(dataset, "dataset");
+    require_handle(dataset, "dataset");
     require_params(out, "out");
     const e2e::data::BatchReader& r = *dataset->reader;
     e2e_dataset_info_t v{};
@@ -117,7 +119,7 @@ E2E_API e2e_status_t e2e_dataset_next(e2e_dataset_t* dataset, uint8_t* images, s
                                       size_t hlc_count, float* targets, size_t targets_count,
                                       int32_t* count, int32_t* epoch) {
   return api_call("e2e_dataset_next", [&] {
-    require_arg(dataset, "dataset");
+    require_handle(dataset, "dataset");
     require_arg(images, "images");
     require_arg(measurements, "measurements");
     require_arg(hlc, "hlc");

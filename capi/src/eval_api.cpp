@@ -7,6 +7,7 @@
 #include <string>
 
 #include "capi/src/api_guard.hpp"
+#include "capi/src/handle_registry.hpp"
 #include "core/eval/route_benchmark.hpp"
 #include "core/eval/topdown_video.hpp"
 #include "core/eval/trajectory_plot.hpp"
@@ -16,6 +17,7 @@ using e2e::ErrorCode;
 using e2e::fail;
 using e2e::capi::api_call;
 using e2e::capi::require_arg;
+using e2e::capi::require_handle;
 using e2e::capi::require_params;
 using e2e::capi::write_sized;
 
@@ -121,17 +123,17 @@ E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** 
     eval->result = e2e::eval::run_route_benchmark(
         config, *agent, e2e::capi::progress_bridge(p.progress, p.progress_user), video.get());
     eval->video_frames = video ? video->frames() : 0;
-    *out = eval.release();
+    *out = e2e::capi::adopt_handle(std::move(eval));
   });
 }
 
 E2E_API e2e_status_t e2e_eval_destroy(e2e_eval_t* eval) {
-  return api_call("e2e_eval_destroy", [&] { delete eval; });
+  return api_call("e2e_eval_destroy", [&] { e2e::capi::destroy_handle(eval, "eval"); });
 }
 
 E2E_API e2e_status_t e2e_eval_get_summary(const e2e_eval_t* eval, e2e_eval_summary_t* out) {
   return api_call("e2e_eval_get_summary", [&] {
-    require_arg(eval, "eval");
+    require_handle(eval, "eval");
     require_params(out, "out");
     const e2e::eval::BenchmarkSummary& s = eval->result.summary;
     e2e_eval_summary_t v{};
@@ -158,7 +160,7 @@ E2E_API e2e_status_t e2e_eval_get_summary(const e2e_eval_t* eval, e2e_eval_summa
 E2E_API e2e_status_t e2e_eval_get_run(const e2e_eval_t* eval, int32_t index,
                                       e2e_eval_run_result_t* out) {
   return api_call("e2e_eval_get_run", [&] {
-    require_arg(eval, "eval");
+    require_handle(eval, "eval");
     require_params(out, "out");
     const auto& runs = eval->result.runs;
     if (index < 0 || static_cast<std::size_t>(index) >= runs.size()) {
@@ -191,7 +193,7 @@ E2E_API e2e_status_t e2e_eval_get_run(const e2e_eval_t* eval, int32_t index,
 E2E_API e2e_status_t e2e_eval_get_trajectory(const e2e_eval_t* eval, int32_t index, float* xy,
                                              size_t cap_floats, size_t* needed_floats) {
   return api_call("e2e_eval_get_trajectory", [&] {
-    require_arg(eval, "eval");
+    require_handle(eval, "eval");
     require_arg(needed_floats, "needed_floats");
     const auto& runs = eval->result.runs;
     if (index < 0 || static_cast<std::size_t>(index) >= runs.size()) {
@@ -212,7 +214,7 @@ E2E_API e2e_status_t e2e_eval_get_trajectory(const e2e_eval_t* eval, int32_t ind
 E2E_API e2e_status_t e2e_eval_draw_trajectories(const e2e_eval_t* eval, const char* path,
                                                 double pixels_per_m) {
   return api_call("e2e_eval_draw_trajectories", [&] {
-    require_arg(eval, "eval");
+    require_handle(eval, "eval");
     require_arg(path, "path");
     e2e::eval::write_trajectories_png(eval->result, pixels_per_m == 0 ? 3.0 : pixels_per_m, path);
   });

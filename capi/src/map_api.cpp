@@ -2,9 +2,11 @@
 // its parameters and warnings, is in map_load_api.cpp).
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "capi/src/api_guard.hpp"
+#include "capi/src/handle_registry.hpp"
 #include "capi/src/map_handles.hpp"
 #include "core/map/default_route.hpp"
 #include "core/map/map_drawer.hpp"
@@ -17,6 +19,7 @@ using e2e::ErrorCode;
 using e2e::fail;
 using e2e::capi::api_call;
 using e2e::capi::require_arg;
+using e2e::capi::require_handle;
 using e2e::capi::require_params;
 using e2e::capi::write_sized;
 
@@ -55,7 +58,7 @@ e2e::map::Location locate(const e2e::map::RoadNetwork& net, double x, double y, 
 }
 
 e2e_route_t* new_route(e2e::map::Route route) {
-  return new e2e_route{std::move(route)};
+  return e2e::capi::adopt_handle(std::make_unique<e2e_route>(e2e_route{std::move(route)}));
 }
 
 }  // namespace
@@ -63,12 +66,12 @@ e2e_route_t* new_route(e2e::map::Route route) {
 extern "C" {
 
 E2E_API e2e_status_t e2e_map_destroy(e2e_map_t* map) {
-  return api_call("e2e_map_destroy", [&] { delete map; });
+  return api_call("e2e_map_destroy", [&] { e2e::capi::destroy_handle(map, "map"); });
 }
 
 E2E_API e2e_status_t e2e_map_get_info(const e2e_map_t* map, e2e_map_info_t* out) {
   return api_call("e2e_map_get_info", [&] {
-    require_arg(map, "map");
+    require_handle(map, "map");
     require_params(out, "out");
     const auto& st = map->network.stats();
     e2e_map_info_t v{};
@@ -91,7 +94,7 @@ E2E_API e2e_status_t e2e_map_get_info(const e2e_map_t* map, e2e_map_info_t* out)
 E2E_API e2e_status_t e2e_map_locate(const e2e_map_t* map, double x, double y, double yaw,
                                     e2e_location_t* out) {
   return api_call("e2e_map_locate", [&] {
-    require_arg(map, "map");
+    require_handle(map, "map");
     fill_location(locate(map->network, x, y, yaw), out);
   });
 }
@@ -99,7 +102,7 @@ E2E_API e2e_status_t e2e_map_locate(const e2e_map_t* map, double x, double y, do
 E2E_API e2e_status_t e2e_map_locate_many(const e2e_map_t* map, const double* xyyaw, size_t n,
                                          e2e_location_t* out) {
   return api_call("e2e_map_locate_many", [&] {
-    require_arg(map, "map");
+    require_handle(map, "map");
     if (n == 0) return;
     require_arg(xyyaw, "xyyaw");
     require_arg(out, "out");
@@ -127,7 +130,7 @@ E2E_API e2e_status_t e2e_map_locate_many(const e2e_map_t* map, const double* xyy
 E2E_API e2e_status_t e2e_map_road_id(const e2e_map_t* map, int32_t road_index, char* buf,
                                      size_t cap, size_t* needed) {
   return api_call("e2e_map_road_id", [&] {
-    require_arg(map, "map");
+    require_handle(map, "map");
     const auto& roads = map->network.document().roads;
     if (road_index < 0 || static_cast<size_t>(road_index) >= roads.size())
       fail(ErrorCode::kInvalidArg, "road_index " + std::to_string(road_index) + " outside [0, " +
@@ -138,7 +141,7 @@ E2E_API e2e_status_t e2e_map_road_id(const e2e_map_t* map, int32_t road_index, c
 
 E2E_API e2e_status_t e2e_map_export_xodr(const e2e_map_t* map, const char* path) {
   return api_call("e2e_map_export_xodr", [&] {
-    require_arg(map, "map");
+    require_handle(map, "map");
     require_arg(path, "path");
     e2e::map::write_opendrive_file(map->network.document(), path);
   });
@@ -171,7 +174,7 @@ E2E_API e2e_status_t e2e_draw_default_params_sized(e2e_draw_params_t* params, si
 E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* route,
                                       const e2e_map_draw_params_t* params, const char* path) {
   return api_call("e2e_map_draw_png", [&] {
-    require_arg(map, "map");
+    require_handle(map, "map");
     require_arg(path, "path");
     e2e::map::DrawOptions o;
     if (params) {
@@ -184,6 +187,7 @@ E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* r
       o.show_lights = v.show_lights != 0;
       o.show_signs = v.show_signs != 0;
     }
+    if (route) require_handle(route, "route");  // optional: NULL draws no route
     e2e::map::write_map_png(map->network, route ? &route->route : nullptr, o, path);
   });
 }
@@ -191,7 +195,7 @@ E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* r
 E2E_API e2e_status_t e2e_route_plan(const e2e_map_t* map, double x0, double y0, double yaw0,
                                     double x1, double y1, e2e_route_t** out) {
   return api_call("e2e_route_plan", [&] {
-    require_arg(map, "map");
+    require_handle(map, "map");
     require_arg(out, "out");
     *out = nullptr;
     require_finite(x0, "x0");
@@ -212,7 +216,7 @@ E2E_API e2e_status_t e2e_route_plan(const e2e_map_t* map, double x0, double y0, 
 
 E2E_API e2e_status_t e2e_route_default(const e2e_map_t* map, e2e_route_t** out) {
   return api_call("e2e_route_default", [&] {
-    require_arg(map, "map");
+    require_handle(map, "map");
     require_arg(out, "out");
     *out = nullptr;
     *out = new_route(e2e::map::default_route(map->network));
@@ -222,7 +226,7 @@ E2E_API e2e_status_t e2e_route_default(const e2e_map_t* map, e2e_route_t** out) 
 E2E_API e2e_status_t e2e_route_random(const e2e_map_t* map, uint64_t seed, double min_length_m,
                                       e2e_route_t** out) {
   return api_call("e2e_route_random", [&] {
-    require_arg(map, "map");
+    require_handle(map, "map");
     require_arg(out, "out");
     *out = nullptr;
     require_finite(min_length_m, "min_length_m");
@@ -231,12 +235,12 @@ E2E_API e2e_status_t e2e_route_random(const e2e_map_t* map, uint64_t seed, doubl
 }
 
 E2E_API e2e_status_t e2e_route_destroy(e2e_route_t* route) {
-  return api_call("e2e_route_destroy", [&] { delete route; });
+  return api_call("e2e_route_destroy", [&] { e2e::capi::destroy_handle(route, "route"); });
 }
 
 E2E_API e2e_status_t e2e_route_length(const e2e_route_t* route, double* length_m) {
   return api_call("e2e_route_length", [&] {
-    require_arg(route, "route");
+    require_handle(route, "route");
     require_arg(length_m, "length_m");
     *length_m = route->route.length();
   });
@@ -245,7 +249,7 @@ E2E_API e2e_status_t e2e_route_length(const e2e_route_t* route, double* length_m
 E2E_API e2e_status_t e2e_route_maneuvers(const e2e_route_t* route, e2e_maneuver_t* buf, size_t cap,
                                          size_t* n_out) {
   return api_call("e2e_route_maneuvers", [&] {
-    require_arg(route, "route");
+    require_handle(route, "route");
     require_arg(n_out, "n_out");
     const auto& ms = route->route.maneuvers();
     *n_out = ms.size();
@@ -265,7 +269,7 @@ E2E_API e2e_status_t e2e_route_maneuvers(const e2e_route_t* route, e2e_maneuver_
 
 E2E_API e2e_status_t e2e_route_start(const e2e_route_t* route, double* x, double* y, double* yaw) {
   return api_call("e2e_route_start", [&] {
-    require_arg(route, "route");
+    require_handle(route, "route");
     require_arg(x, "x");
     require_arg(y, "y");
     require_arg(yaw, "yaw");
@@ -279,7 +283,7 @@ E2E_API e2e_status_t e2e_route_start(const e2e_route_t* route, double* x, double
 E2E_API e2e_status_t e2e_route_polyline(const e2e_route_t* route, double step_m, double* buf,
                                         size_t cap_points, size_t* n_points) {
   return api_call("e2e_route_polyline", [&] {
-    require_arg(route, "route");
+    require_handle(route, "route");
     require_arg(n_points, "n_points");
     if (!(step_m >= 0.05) || !std::isfinite(step_m))
       fail(ErrorCode::kInvalidArg, "step_m must be at least 0.05, got " + std::to_string(step_m));
@@ -324,7 +328,7 @@ E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
                                                const e2e_route_follower_params_t* params,
                                                e2e_route_follower_t** out) {
   return api_call("e2e_route_follower_create", [&] {
-    require_arg(route, "route");
+    require_handle(route, "route");
     require_arg(out, "out");
     *out = nullptr;
     e2e::map::FollowerParams p;
@@ -338,18 +342,20 @@ E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
       p.command_distance_m = v.command_distance_m;
       p.max_deviation_m = v.max_deviation_m;
     }
-    *out = new e2e_route_follower{e2e::map::RouteFollower(route->route, p)};
+    *out = e2e::capi::adopt_handle(std::make_unique<e2e_route_follower>(
+        e2e_route_follower{e2e::map::RouteFollower(route->route, p)}));
   });
 }
 
 E2E_API e2e_status_t e2e_route_follower_destroy(e2e_route_follower_t* follower) {
-  return api_call("e2e_route_follower_destroy", [&] { delete follower; });
+  return api_call("e2e_route_follower_destroy",
+                  [&] { e2e::capi::destroy_handle(follower, "follower"); });
 }
 
 E2E_API e2e_status_t e2e_route_follower_update(e2e_route_follower_t* follower, double x, double y,
                                                double yaw, e2e_route_state_t* out) {
   return api_call("e2e_route_follower_update", [&] {
-    require_arg(follower, "follower");
+    require_handle(follower, "follower");
     require_params(out, "out");
     require_finite(x, "x");
     require_finite(y, "y");

@@ -1,11 +1,13 @@
 // e2e_map_load*, the load parameters and e2e_map_warning: making a map, and what the loader
 // repaired on the way.
 #include <cstring>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "capi/src/api_guard.hpp"
+#include "capi/src/handle_registry.hpp"
 #include "capi/src/map_handles.hpp"
 #include "core/map/opendrive_loader.hpp"
 #include "core/map/town_catalog.hpp"
@@ -41,7 +43,8 @@ e2e::map::LoadOptions load_options(const e2e_map_load_params_t* params) {
 
 e2e_map_t* load_town(const char* town, const e2e_map_load_params_t* params) {
   require_arg(town, "town");
-  return new e2e_map{e2e::map::open_town(town, load_options(params))};
+  return e2e::capi::adopt_handle(
+      std::make_unique<e2e_map>(e2e_map{e2e::map::open_town(town, load_options(params))}));
 }
 
 e2e_map_t* load_string(const char* xml, size_t len, const char* source_name,
@@ -51,7 +54,8 @@ e2e_map_t* load_string(const char* xml, size_t len, const char* source_name,
   std::vector<std::string> warnings;
   e2e::map::odr::Document doc =
       e2e::map::parse_opendrive({xml, len}, name, load_options(params), &warnings);
-  return new e2e_map{e2e::map::RoadNetwork(std::move(doc), name, std::move(warnings))};
+  return e2e::capi::adopt_handle(std::make_unique<e2e_map>(
+      e2e_map{e2e::map::RoadNetwork(std::move(doc), name, std::move(warnings))}));
 }
 
 }  // namespace
@@ -100,7 +104,7 @@ E2E_API e2e_status_t e2e_map_load_xodr_string_with_params(const char* xml, size_
 E2E_API e2e_status_t e2e_map_warning(const e2e_map_t* map, uint32_t index, char* buf, size_t cap,
                                      size_t* needed) {
   return api_call("e2e_map_warning", [&] {
-    require_arg(map, "map");
+    e2e::capi::require_handle(map, "map");
     const auto& warnings = map->network.warnings();
     if (index >= warnings.size())
       fail(ErrorCode::kInvalidArg, "index " + std::to_string(index) + " outside [0, " +

@@ -83,7 +83,7 @@ E2E_API e2e_status_t e2e_model_create(const char* spec, const e2e_model_params_t
     const e2e::nn::ModelOptions options = e2e::capi::model_options(params);
     auto handle = std::make_unique<e2e_model>();
     handle->model = std::make_unique<e2e::nn::Model>(e2e::nn::resolve_model_spec(spec), options);
-    *out = handle.release();
+    *out = e2e::capi::adopt_handle(std::move(handle));
   });
 }
 
@@ -96,12 +96,12 @@ E2E_API e2e_status_t e2e_model_load(const char* path, const e2e_model_params_t* 
     const e2e::nn::ModelOptions options = e2e::capi::model_options(params);
     auto handle = std::make_unique<e2e_model>();
     handle->model = e2e::nn::load_checkpoint(path, options);
-    *out = handle.release();
+    *out = e2e::capi::adopt_handle(std::move(handle));
   });
 }
 
 E2E_API e2e_status_t e2e_model_destroy(e2e_model_t* model) {
-  return api_call("e2e_model_destroy", [&] { delete model; });
+  return api_call("e2e_model_destroy", [&] { e2e::capi::destroy_handle(model, "model"); });
 }
 
 E2E_API const char* e2e_nn_isa_name(void) {  // the ABI 1 name

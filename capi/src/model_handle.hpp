@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "capi/src/api_guard.hpp"
+#include "capi/src/handle_registry.hpp"
 #include "core/nn/model/model.hpp"
 #include "e2e/e2e_model.h"
 
@@ -12,13 +13,14 @@ struct e2e_model {
 
 namespace e2e::capi {
 
-// The model of a handle argument (E2E_ERR_INVALID_ARG for NULL).
+// The model of a handle argument (E2E_ERR_INVALID_ARG for NULL, and in check builds for a
+// handle that is not live).
 inline nn::Model& model_of(e2e_model_t* handle) {
-  require_arg(handle, "model");
+  require_handle(handle, "model");
   return *handle->model;
 }
 inline const nn::Model& model_of(const e2e_model_t* handle) {
-  require_arg(handle, "model");
+  require_handle(handle, "model");
   return *handle->model;
 }
 

@@ -1,9 +1,11 @@
 // e2e_world_*: episodes, stepping, measurements, observations, status, infractions and scores.
 #include <algorithm>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "capi/src/api_guard.hpp"
+#include "capi/src/handle_registry.hpp"
 #include "capi/src/world_handle.hpp"
 #include "capi/src/world_params.hpp"
 #include "core/world/infraction.hpp"
@@ -14,6 +16,7 @@ using e2e::ErrorCode;
 using e2e::fail;
 using e2e::capi::api_call;
 using e2e::capi::require_arg;
+using e2e::capi::require_handle;
 using e2e::capi::require_params;
 using e2e::capi::world_with_episode;
 using e2e::capi::write_sized;
@@ -60,17 +63,17 @@ E2E_API e2e_status_t e2e_world_create(e2e_world_t** out) {
   return api_call("e2e_world_create", [&] {
     require_arg(out, "out");
     *out = nullptr;
-    *out = new e2e_world();
+    *out = e2e::capi::adopt_handle(std::make_unique<e2e_world>());
   });
 }
 
 E2E_API e2e_status_t e2e_world_destroy(e2e_world_t* world) {
-  return api_call("e2e_world_destroy", [&] { delete world; });
+  return api_call("e2e_world_destroy", [&] { e2e::capi::destroy_handle(world, "world"); });
 }
 
 E2E_API e2e_status_t e2e_world_reset(e2e_world_t* world, const e2e_world_params_t* params) {
   return api_call("e2e_world_reset", [&] {
-    require_arg(world, "world");
+    require_handle(world, "world");
     e2e::capi::reset_world(*world, e2e::capi::read_world_params(params, "params"));
   });
 }
@@ -141,7 +144,8 @@ E2E_API e2e_status_t e2e_world_get_measurements(const e2e_world_t* world, e2e_me
 E2E_API e2e_status_t e2e_world_observation(const e2e_world_t* world, float* buf, size_t cap,
                                            size_t* needed) {
   return api_call("e2e_world_observation", [&] {
-    require_arg(world, "world");
+    // Checked before the size query too: a dead handle is refused whatever is asked of it.
+    require_handle(world, "world");
     if (needed) *needed = E2E_OBS_SIZE;
     if (buf == nullptr) {
       if (needed == nullptr) fail(ErrorCode::kInvalidArg, "both buf and needed are NULL");

@@ -1,13 +1,14 @@
 #include "capi/src/world_handle.hpp"
 
 #include "capi/src/api_guard.hpp"
+#include "capi/src/handle_registry.hpp"
 #include "capi/src/world_params.hpp"
 #include "core/base/error.hpp"
 
 namespace e2e::capi {
 
 const e2e_world& world_with_episode(const e2e_world* w, const char* name) {
-  require_arg(w, name);
+  require_handle(w, name);
   if (!w->env.has_episode()) {
     fail(ErrorCode::kBadState, std::string(name) +
                                    " has no episode: call e2e_world_reset first (or again, after a "

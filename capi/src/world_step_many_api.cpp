@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "capi/src/api_guard.hpp"
+#include "capi/src/handle_registry.hpp"
 #include "capi/src/world_handle.hpp"
 #include "core/base/work_pool.hpp"
 #include "e2e/e2e.h"
@@ -133,7 +134,8 @@ E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_c
     {
       std::vector<std::pair<const e2e_world_t*, size_t>> seen(n);
       for (size_t i = 0; i < n; ++i) {
-        require_arg(worlds[i], ("worlds[" + std::to_string(i) + "]").c_str());
+        // Every world before any is stepped: a dead one must not leave the others stepped.
+        e2e::capi::require_handle(worlds[i], ("worlds[" + std::to_string(i) + "]").c_str());
         seen[i] = {worlds[i], i};
       }
       std::sort(seen.begin(), seen.end());

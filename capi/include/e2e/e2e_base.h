@@ -38,6 +38,21 @@ extern "C" {
  * - arrays of structs: every element carries the same struct_size, which is also their stride;
  * - a struct_size larger than this library's is E2E_ERR_ABI_MISMATCH. */
 
+/* Handles (e2e_world_t, e2e_map_t, e2e_route_t, e2e_route_follower_t, e2e_eval_t, e2e_model_t,
+ * e2e_dataset_t) are made by their _create or _load (routes by e2e_route_plan / _default /
+ * _random, evaluations by e2e_eval_run) and freed by their _destroy; destroying NULL is a no-op.
+ * A handle's lifetime is the caller's responsibility: using a handle after its _destroy,
+ * destroying it twice, or passing a pointer this library did not return is the caller's error.
+ * - Builds with the CMake option E2E_CHECK_HANDLES (on by default for Debug and for the sanitizer
+ *   build, E2E_SANITIZE) keep a registry of live handles: such a call is E2E_ERR_INVALID_ARG with
+ *   a message naming the function, the argument and the type ("e2e_world_destroy: world 0x...
+ *   is not a live e2e_world_t (destroyed already, or not made by this library)"), and nothing is
+ *   touched or freed. Handles of different objects are still used from several threads at once.
+ *   A stale handle whose address the allocator has since given to a new object of the same type
+ *   cannot be told from that object.
+ * - Release builds do not check (no call pays for it): there, as in MuJoCo and Box2D, such a call
+ *   is undefined behaviour. */
+
 typedef enum e2e_status {
   E2E_OK = 0,
   E2E_ERR_INVALID_ARG = -1,
@@ -60,11 +75,11 @@ E2E_API const char* e2e_last_error(void);
 
 /* Every buffer a call fills (text, arrays of values or structs, pixels) follows one size-query
  * rule: the size it needs goes to its needed / n_out pointer (text counts its NUL); a NULL buffer
- * is a pure query (E2E_OK); a short one is E2E_ERR_BUFFER_TOO_SMALL and nothing is written to it. A job that returns text (e2e_prepare_run, e2e_data_stats) does its work once
- * whatever the buffer: its text is also kept as this thread's last result, which
- * e2e_last_result copies out (same convention) until the next such job on this thread (a failed
- * job leaves it empty), so a
- * caller whose buffer was short reads it there instead of running the job again. */
+ * is a pure query (E2E_OK); a short one is E2E_ERR_BUFFER_TOO_SMALL and nothing is written to it. A
+ * job that returns text (e2e_prepare_run, e2e_data_stats) does its work once whatever the buffer:
+ * its text is also kept as this thread's last result, which e2e_last_result copies out (same
+ * convention) until the next such job on this thread (a failed job leaves it empty), so a caller
+ * whose buffer was short reads it there instead of running the job again. */
 E2E_API e2e_status_t e2e_last_result(char* buf, size_t cap, size_t* needed);
 
 E2E_API const char* e2e_version_string(void);
@@ -73,9 +88,9 @@ E2E_API uint32_t e2e_abi_version(void);
 /* Progress of long work. Returned by value into the callback; valid only during the call. */
 typedef struct e2e_progress {
   uint32_t struct_size;
-  const char* stage;   /* "collect", "train", "evaluate", ... */
-  uint64_t done;       /* units finished */
-  uint64_t total;      /* units planned, 0 when unknown */
+  const char* stage; /* "collect", "train", "evaluate", ... */
+  uint64_t done;     /* units finished */
+  uint64_t total;    /* units planned, 0 when unknown */
   double elapsed_s;
   const char* message; /* optional detail, never NULL */
 } e2e_progress_t;
