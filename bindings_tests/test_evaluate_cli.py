@@ -101,6 +101,11 @@ def test_evaluate_checkpoint_agent_writes_the_report_files(tmp_path):
     report = (out_dir / 'report.md').read_text()
     assert 'run/best.e2e (ours)' in report and 'CNN-LSTM (paper)' in report
     assert '| 1 | ClearNoon | time_limit |' in report
+    # The outcome at each of town2's junctions: a 3 s run reaches none (time_limit_before at the
+    # first, the rest not reached).
+    assert '## At each junction' in report
+    assert '| 1 | right | 0 of 1 reached | time_limit_before 1 |' in report
+    assert '| 2 | straight | 0 of 0 reached | - |' in report
     assert not [f for f in os.listdir(out_dir) if '.tmp' in f]
     cv2 = pytest.importorskip('cv2')
     plot = cv2.imread(str(out_dir / 'trajectories.png'))

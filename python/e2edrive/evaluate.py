@@ -61,8 +61,10 @@ def agent_label(agent):
     return '%s/%s' % (parent, os.path.basename(agent)) if parent else os.path.basename(agent)
 
 
-def report_markdown(result, agent, settings, video='run1.mp4'):
-    """The report of one evaluation: settings, the runs, the summary, the paper's tables."""
+def report_markdown(result, agent, settings, video='run1.mp4', maneuvers=None):
+    """The report of one evaluation: settings, the runs, the summary, the outcome at each
+    junction (with `maneuvers`, the route's as Route.maneuvers() gives them), the paper's
+    tables."""
     s = result['summary']
     label = agent_label(agent)
     lines = ['# Evaluation: %s' % label, '',
@@ -81,7 +83,14 @@ def report_markdown(result, agent, settings, video='run1.mp4'):
                   s['completions'], s['runs'], 100 * s['route_completion_mean'],
                   100 * s['route_completion_std'], fp['minor'], fp['moderate'], fp['severe'],
                   fp['catastrophic'], s['driving_score_mean']),
-              '', '## Beside the paper', '',
+              ]
+    if maneuvers is not None:
+        from .diagnostics import junction_outcomes, junction_table
+        lines += ['', '## At each junction', '',
+                  'How many runs passed each junction of the route and how the others ended there '
+                  '(wrong_turn: it left the route there; _before: on the road before it):', '',
+                  junction_table(junction_outcomes(result, maneuvers))]
+    lines += ['', '## Beside the paper', '',
               'Table 3 (route completion):', '', completion_table({label + ' (ours)': result}),
               '', 'Table 4 (failures per run):', '', failures_table({label + ' (ours)': result}),
               '', 'Files: evaluation.json, trajectories.png (every run on the map), %s '
@@ -178,7 +187,12 @@ def evaluate(agent='autopilot', town='town2', route='default', runs=10, vehicles
                             sequence_interval=sequence_interval)
         # evaluation.json last: its presence says that the whole evaluation is there.
         shown = os.path.relpath(video, out)
+        maneuvers = None
+        if route == 'default':  # a random route is another one in every run
+            from .map import Map
+            with Map(str(town)) as m:
+                maneuvers = m.default_route().maneuvers()
         write_text_atomic(os.path.join(out, 'report.md'),
-                          report_markdown(result, agent, settings, shown))
+                          report_markdown(result, agent, settings, shown, maneuvers))
         write_text_atomic(os.path.join(out, 'evaluation.json'), json.dumps(result, indent=1))
     return result
