@@ -1,8 +1,7 @@
-# libFuzzer targets, built with clang when -DE2E_FUZZ=ON:
+# libFuzzer targets, built with clang when -DE2E_FUZZ=ON; `./e2e fuzz [TARGET] --seconds S` builds
+# and runs them (scripts/fuzz), seeded from corpus/<target>/ with <target>.dict where there is one:
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DE2E_FUZZ=ON -DE2E_BUILD_TESTS=OFF
 #   cmake --build build-fuzz --target fuzz_opendrive
-#   ./build-fuzz/tests/fuzz/fuzz_opendrive -dict=tests/fuzz/opendrive.dict fuzz-corpus/opendrive \
-#       tests/data/map ../shared/maps
 # The code under test is instrumented too, so that coverage guides the fuzzer into it.
 set(E2E_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
                    -fno-omit-frame-pointer)
@@ -12,7 +11,35 @@ foreach(lib e2e_base e2e_map)
   target_compile_options(${lib} PRIVATE ${E2E_FUZZ_LIB_FLAGS})
 endforeach()
 
-add_executable(fuzz_opendrive fuzz_opendrive.cpp)
-target_compile_options(fuzz_opendrive PRIVATE ${E2E_FUZZ_FLAGS})
-target_link_options(fuzz_opendrive PRIVATE ${E2E_FUZZ_FLAGS})
-target_link_libraries(fuzz_opendrive PRIVATE e2e_map)
+# The readers of the nn and data layers, built alone from their sources: the fuzzers need neither
+# the kernels nor the world, renderer and environment that e2e_data links, which would take most
+# of the fuzz build's time on two cores.
+add_library(e2e_fuzz_nn_io STATIC ${CMAKE_SOURCE_DIR}/core/nn/io/npy_format.cpp
+                                  ${CMAKE_SOURCE_DIR}/core/nn/io/zip_store.cpp)
+target_link_libraries(e2e_fuzz_nn_io PUBLIC e2e_base)
+add_library(e2e_fuzz_data_readers STATIC
+  ${CMAKE_SOURCE_DIR}/core/data/augmentation.cpp ${CMAKE_SOURCE_DIR}/core/data/episode_meta.cpp
+  ${CMAKE_SOURCE_DIR}/core/data/json_text.cpp ${CMAKE_SOURCE_DIR}/core/data/log_row.cpp
+  ${CMAKE_SOURCE_DIR}/core/data/recording.cpp ${CMAKE_SOURCE_DIR}/core/data/recording_layout.cpp
+  ${CMAKE_SOURCE_DIR}/core/data/training_index.cpp)
+target_link_libraries(e2e_fuzz_data_readers PUBLIC e2e_base Eigen3::Eigen opencv_core opencv_imgproc
+                                                   OpenMP::OpenMP_CXX)
+foreach(lib e2e_fuzz_nn_io e2e_fuzz_data_readers)
+  target_compile_options(${lib} PRIVATE ${E2E_WARNINGS} ${E2E_FUZZ_LIB_FLAGS})
+endforeach()
+
+# e2e_fuzz_target(name library): tests/fuzz/<name>.cpp linked against the reader's library.
+function(e2e_fuzz_target name lib)
+  add_executable(${name} ${name}.cpp)
+  target_compile_options(${name} PRIVATE ${E2E_WARNINGS} ${E2E_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE ${E2E_FUZZ_FLAGS})
+  target_link_libraries(${name} PRIVATE ${lib})
+endfunction()
+
+e2e_fuzz_target(fuzz_opendrive e2e_map)
+e2e_fuzz_target(fuzz_npy e2e_fuzz_nn_io)
+e2e_fuzz_target(fuzz_zip e2e_fuzz_nn_io)
+e2e_fuzz_target(fuzz_json e2e_fuzz_data_readers)
+e2e_fuzz_target(fuzz_log_row e2e_fuzz_data_readers)
+e2e_fuzz_target(fuzz_training_index e2e_fuzz_data_readers)
+e2e_fuzz_target(fuzz_dataset e2e_fuzz_data_readers)

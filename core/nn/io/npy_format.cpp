@@ -93,14 +93,22 @@ NpyArray decode_npy(std::string_view bytes, const std::string& source) {
     fail(ErrorCode::kFormat, source + ": Fortran-ordered arrays are not supported");
   NpyArray a;
   a.shape = parse_shape(dict_value(header, "shape", source), source);
-  std::size_t count = 1;
-  for (int d : a.shape) count *= static_cast<std::size_t>(d);
+  // The element count is checked against the bytes there are as it grows: a shape whose product
+  // overflows would otherwise wrap to a small count that the data seems to match.
   const std::size_t width = f4 ? 4 : 8;
+  std::size_t count = 1;
+  for (int d : a.shape) {
+    if (d != 0 && count > r.remaining() / width / static_cast<std::size_t>(d))
+      fail(ErrorCode::kFormat, source + ": the .npy shape needs more data than the " +
+                                   std::to_string(r.remaining()) + " bytes there are");
+    count *= static_cast<std::size_t>(d);
+  }
   if (r.remaining() != count * width)
     fail(ErrorCode::kFormat, source + ": " + std::to_string(r.remaining()) +
                                  " data bytes, its shape needs " + std::to_string(count * width));
   a.data.resize(count);
   const std::string_view payload = r.bytes(count * width, "the .npy data");
+  if (count == 0) return a;  // an empty array: memcpy from or to null is undefined, even of 0 bytes
   if (f4) {
     std::memcpy(a.data.data(), payload.data(), count * 4);
   } else {

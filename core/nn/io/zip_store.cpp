@@ -26,6 +26,15 @@ std::string inflate_entry(std::string_view packed, std::size_t size, const std::
     }
   } inflater;
   if (inflater.d == nullptr) fail(ErrorCode::kOutOfMemory, "zip: cannot make a decompressor");
+  // DEFLATE expands at most about 1032 to 1 (a 258-byte match per 2 bits); a recorded size past
+  // that cannot be right, and trusting it would allocate up to 4 GiB (16 EiB with zip64) for a
+  // few damaged bytes.
+  constexpr std::size_t kMaxRatio = 1032, kSlack = 1024;
+  if (size > kSlack && (size - kSlack) / kMaxRatio > packed.size())
+    fail(ErrorCode::kFormat, source + ": entry '" + name + "' records " + std::to_string(size) +
+                                 " bytes from " + std::to_string(packed.size()) +
+                                 " deflated ones, more than DEFLATE can give: the archive is "
+                                 "corrupt");
   std::string out(size, '\0');
   std::size_t got = 0;
   const libdeflate_result r = libdeflate_deflate_decompress(
