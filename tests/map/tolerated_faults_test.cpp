@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <numbers>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -158,13 +158,28 @@ TEST(ToleratedFaults, RepeatedObjectIdsOnARoadKeepTheFirstObject) {
   EXPECT_EQ(strict_error(file), expected.substr(0, expected.rfind("; ")));
 }
 
+// Every `<prefix><integer><suffix>` in xml with the integer replaced by `value` (std::regex would
+// do, but GCC 12 warns inside <regex> in the sanitizer build, and warnings are errors there).
+std::string replace_integers(std::string xml, const std::string& prefix, const std::string& suffix,
+                             const std::string& value) {
+  for (std::size_t at = xml.find(prefix); at != std::string::npos; at = xml.find(prefix, at + 1)) {
+    const std::size_t begin = at + prefix.size();
+    std::size_t end = begin;
+    if (end < xml.size() && xml[end] == '-') ++end;
+    while (end < xml.size() && std::isdigit(static_cast<unsigned char>(xml[end]))) ++end;
+    if (end == begin || xml.compare(end, suffix.size(), suffix) != 0) continue;
+    xml.replace(begin, end - begin, value);
+  }
+  return xml;
+}
+
 TEST(ToleratedFaults, NothingDrivableIsStillAnError) {
   // Every lane link of the mini town pointed at a lane 9 that no road has: dropping them all
   // would leave every driving lane a dead end on its own.
   std::string xml = test::mini_town_xml();
-  xml = std::regex_replace(xml, std::regex(R"(<(predecessor|successor) id="-?\d+"/>)"),
-                           R"(<$1 id="9"/>)");
-  xml = std::regex_replace(xml, std::regex(R"(to="-?\d+"/>)"), R"(to="9"/>)");
+  xml = replace_integers(xml, R"(<predecessor id=")", R"("/>)", "9");
+  xml = replace_integers(xml, R"(<successor id=")", R"("/>)", "9");
+  xml = replace_integers(xml, R"(to=")", R"("/>)", "9");
   try {
     RoadNetwork net(parse_opendrive(xml, "bad.xodr"), "bad.xodr");
     FAIL() << "no error";
@@ -183,7 +198,7 @@ TEST(ToleratedFaults, KeptLinksAreEnoughToLoad) {
   // Every lane link of the junction dangles, but the connecting road's own lane links still join
   // it to the roads on either side: the map loads, and drives as before.
   std::string xml = test::mini_town_xml();
-  xml = std::regex_replace(xml, std::regex(R"(to="-?\d+"/>)"), R"(to="9"/>)");
+  xml = replace_integers(xml, R"(to=")", R"("/>)", "9");
   std::vector<std::string> warnings;
   odr::Document doc = parse_opendrive(xml, "sparse.xodr", {}, &warnings);
   const RoadNetwork net(std::move(doc), "sparse.xodr", std::move(warnings));
