@@ -81,7 +81,8 @@ std::vector<Point2> junction_surface(const RoadNetwork& network, const JunctionI
   if (points.size() < 3) return hull;
   std::vector<cv::Point2f> out;
   cv::convexHull(points, out);
-  for (const cv::Point2f& p : out) hull.push_back({p.x, p.y});
+  for (const cv::Point2f& p : out)
+    hull.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
   return hull;
 }
 
