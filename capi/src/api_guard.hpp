@@ -56,6 +56,21 @@ void require_params(const Params* p, const char* name) {
                                      "matching e2e_*_default_params)");
 }
 
+// A caller's parameter struct read over the defaults: only its struct_size bytes are its own, so
+// an older caller's shorter struct leaves the fields appended since at their defaults. NULL is
+// kInvalidArg, or the defaults with read_optional_params. The result keeps the caller's
+// struct_size.
+template <typename Params>
+Params read_params(const Params* params, Params defaults, const char* name) {
+  require_params(params, name);
+  std::memcpy(static_cast<void*>(&defaults), params, params->struct_size);
+  return defaults;
+}
+template <typename Params>
+Params read_optional_params(const Params* params, Params defaults, const char* name) {
+  return params == nullptr ? defaults : read_params(params, defaults, name);
+}
+
 // Fills a caller's parameter struct of `size` bytes with the defaults: the current struct or an
 // older, shorter one (fields are only ever appended), whose struct_size becomes `size`; only those
 // bytes are written. A larger size than this library knows is a newer caller.

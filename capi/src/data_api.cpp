@@ -153,10 +153,9 @@ E2E_DEFINE_DEFAULT_PARAMS(e2e_collect_default_params, e2e_collect_params_t,
 E2E_API e2e_status_t e2e_collect_run(const e2e_collect_params_t* params,
                                      e2e_collect_result_t* out) {
   return api_call("e2e_collect_run", [&] {
-    require_params(params, "params");
+    const e2e_collect_params_t p =
+        e2e::capi::read_params(params, default_collect_params(), "params");
     require_params(out, "out");
-    e2e_collect_params_t p = default_collect_params();
-    std::memcpy(&p, params, params->struct_size);
     const e2e::data::CampaignResult r = e2e::data::run_campaign(
         campaign_config(p), e2e::capi::progress_bridge(p.progress, p.progress_user));
     e2e_collect_result_t v{};
@@ -183,11 +182,8 @@ E2E_API e2e_status_t e2e_data_stats(const char* recording_dir, const e2e_data_re
   return api_call("e2e_data_stats", [&] {
     e2e::capi::clear_last_result();
     require_arg(recording_dir, "recording_dir");
-    e2e_data_read_params_t p = default_read_params();
-    if (params != nullptr) {
-      require_params(params, "params");
-      std::memcpy(&p, params, params->struct_size);
-    }
+    const e2e_data_read_params_t p =
+        e2e::capi::read_optional_params(params, default_read_params(), "params");
     e2e::require(p.steer_bins >= 1 && p.steer_bins <= 1000, "params.steer_bins must be 1..1000");
     e2e::data::RecordingOptions o;
     o.skip_bad = p.skip_bad != 0;
@@ -209,9 +205,8 @@ E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepar
   return api_call("e2e_prepare_run", [&] {
     e2e::capi::clear_last_result();
     require_arg(recording_dir, "recording_dir");
-    require_params(params, "params");
-    e2e_prepare_params_t p = default_prepare_params();
-    std::memcpy(&p, params, params->struct_size);
+    const e2e_prepare_params_t p =
+        e2e::capi::read_params(params, default_prepare_params(), "params");
     require_arg(p.out, "params.out");
     e2e::data::PrepareOptions o;
     o.out = p.out;

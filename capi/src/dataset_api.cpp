@@ -63,11 +63,8 @@ E2E_API e2e_status_t e2e_dataset_create(const char* set_dir, const e2e_dataset_p
     require_arg(set_dir, "set_dir");
     require_arg(out, "out");
     *out = nullptr;
-    e2e_dataset_params_t p = default_dataset_params();
-    if (params != nullptr) {
-      require_params(params, "params");
-      std::memcpy(&p, params, params->struct_size);
-    }
+    const e2e_dataset_params_t p =
+        e2e::capi::read_optional_params(params, default_dataset_params(), "params");
     const std::string split = p.split != nullptr ? p.split : "train";
     e2e::require(split == "train" || split == "val",
                  "params.split must be \"train\" or \"val\", got \"" + split + "\"");

@@ -98,11 +98,9 @@ E2E_DEFINE_DEFAULT_PARAMS(e2e_eval_default_params, e2e_eval_params_t, default_ev
 
 E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** out) {
   return api_call("e2e_eval_run", [&] {
-    require_params(params, "params");
+    const e2e_eval_params_t p = e2e::capi::read_params(params, default_eval_params(), "params");
     require_arg(out, "out");
     *out = nullptr;
-    e2e_eval_params_t p = default_eval_params();
-    std::memcpy(&p, params, params->struct_size);
     require_arg(p.agent, "params.agent");
     const e2e::eval::BenchmarkConfig config = benchmark_config(p);
     e2e::agents::ModelDriverOptions driver;

@@ -178,10 +178,8 @@ E2E_API e2e_status_t e2e_map_draw_png(const e2e_map_t* map, const e2e_route_t* r
     require_arg(path, "path");
     e2e::map::DrawOptions o;
     if (params) {
-      // Only the caller's struct_size bytes are its own; the rest are the defaults.
-      require_params(params, "params");
-      e2e_map_draw_params_t v = default_draw_params();
-      std::memcpy(&v, params, params->struct_size);
+      const e2e_map_draw_params_t v =
+          e2e::capi::read_params(params, default_draw_params(), "params");
       require_finite(v.pixels_per_m, "params.pixels_per_m");
       o.pixels_per_m = v.pixels_per_m;
       o.show_lights = v.show_lights != 0;
@@ -333,10 +331,8 @@ E2E_API e2e_status_t e2e_route_follower_create(const e2e_route_t* route,
     *out = nullptr;
     e2e::map::FollowerParams p;
     if (params) {
-      // Only the caller's struct_size bytes are its own; the rest are the defaults.
-      require_params(params, "params");
-      e2e_route_follower_params_t v = default_follower_params();
-      std::memcpy(&v, params, params->struct_size);
+      const e2e_route_follower_params_t v =
+          e2e::capi::read_params(params, default_follower_params(), "params");
       require_finite(v.command_distance_m, "params.command_distance_m");
       require_finite(v.max_deviation_m, "params.max_deviation_m");
       p.command_distance_m = v.command_distance_m;

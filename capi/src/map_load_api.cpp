@@ -30,12 +30,8 @@ e2e_map_load_params_t default_load_params() {
 }
 
 e2e::map::LoadOptions load_options(const e2e_map_load_params_t* params) {
-  e2e_map_load_params_t v = default_load_params();
-  if (params) {
-    // Only the caller's struct_size bytes are its own; the rest are the defaults.
-    require_params(params, "params");
-    std::memcpy(&v, params, params->struct_size);
-  }
+  const e2e_map_load_params_t v =
+      e2e::capi::read_optional_params(params, default_load_params(), "params");
   e2e::map::LoadOptions o;
   o.strict = v.strict != 0;
   return o;

@@ -37,12 +37,7 @@ void require_in(double v, double lo, double hi, bool hi_open, const char* name) 
 }  // namespace
 
 nn::ModelOptions model_options(const e2e_model_params_t* params) {
-  e2e_model_params_t p = defaults();
-  if (params != nullptr) {
-    require_params(params, "params");
-    // An older caller's smaller struct leaves the newer fields at their defaults.
-    std::memcpy(static_cast<void*>(&p), params, params->struct_size);
-  }
+  const e2e_model_params_t p = e2e::capi::read_optional_params(params, defaults(), "params");
   if (p.threads > 256) fail(ErrorCode::kInvalidArg, "params.threads must be at most 256");
   require_in(p.learning_rate, 0, 10, false, "learning_rate");
   require_in(p.beta1, 0, 1, true, "beta1");

@@ -57,9 +57,7 @@ e2e_world_params_t default_world_params() {
 }
 
 e2e_world_params_t read_world_params(const e2e_world_params_t* params, const char* name) {
-  require_params(params, name);
-  e2e_world_params_t p = default_world_params();
-  std::memcpy(&p, params, params->struct_size);
+  e2e_world_params_t p = e2e::capi::read_params(params, default_world_params(), name);
   p.struct_size = sizeof(e2e_world_params_t);
   return p;
 }

@@ -123,11 +123,8 @@ E2E_DEFINE_DEFAULT_PARAMS(e2e_step_many_default_params, e2e_step_many_params_t,
 E2E_API e2e_status_t e2e_world_step_many(e2e_world_t* const* worlds, const e2e_control_t* controls,
                                          size_t n, const e2e_step_many_params_t* params) {
   return api_call("e2e_world_step_many", [&] {
-    e2e_step_many_params_t p = default_step_many_params();
-    if (params) {
-      e2e::capi::require_params(params, "params");
-      std::memcpy(&p, params, params->struct_size);
-    }
+    const e2e_step_many_params_t p =
+        e2e::capi::read_optional_params(params, default_step_many_params(), "params");
     if (n == 0) return;
     require_arg(worlds, "worlds");
     // A world twice would be stepped by two threads at once.
