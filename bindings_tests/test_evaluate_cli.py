@@ -106,6 +106,8 @@ def test_evaluate_checkpoint_agent_writes_the_report_files(tmp_path):
     assert '## At each junction' in report
     assert '| 1 | right | 0 of 1 reached | time_limit_before 1 |' in report
     assert '| 2 | straight | 0 of 0 reached | - |' in report
+    assert '## Severe and catastrophic failures' in report
+    assert run['events'] == [] or {e['kind'] for e in run['events']} <= set(run['infractions'])
     assert not [f for f in os.listdir(out_dir) if '.tmp' in f]
     cv2 = pytest.importorskip('cv2')
     plot = cv2.imread(str(out_dir / 'trajectories.png'))
@@ -179,3 +181,61 @@ def test_bench_sim_and_locate_json():
     r = cli('bench', 'locate', '--town', 'town2', '--points', '2000', '--json')
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout)['locates_per_s'] > 0
+
+
+def _circling_checkpoint(tmp_path):
+    """A model whose output is a constant: full throttle, steer 0.5, no brake (its last layer's
+    weights zero, its bias that control), so it leaves the road within seconds."""
+    np = pytest.importorskip('numpy')
+    sys.path.insert(0, os.path.join(ROOT, 'python'))
+    import e2edrive
+    model = e2edrive.Model('cnn', threads=1)
+    model.export_npz(str(tmp_path / 'w.npz'))
+    weights = dict(np.load(str(tmp_path / 'w.npz')))
+    weights['dense4.weight'][:] = 0
+    weights['dense4.bias'][:] = (0.5, 1.0, 0.0)  # steer, throttle, brake
+    np.savez(str(tmp_path / 'w.npz'), **weights)
+    model.import_npz(str(tmp_path / 'w.npz'))
+    path = tmp_path / 'run' / 'best.e2e'
+    path.parent.mkdir(exist_ok=True)
+    model.save(str(path))
+    return path
+
+
+def test_evaluation_events_are_the_runs_infractions(tmp_path):
+    """A model that drives in circles: each run's "events" are its infraction counts one by
+    one, in time order, and report.md lists the severe and catastrophic ones."""
+    sys.path.insert(0, os.path.join(ROOT, 'python'))
+    from e2edrive.evaluate import evaluate
+    checkpoint = _circling_checkpoint(tmp_path)
+    out = evaluate(str(checkpoint), town='town2', runs=1, vehicles=0, time_limit_s=20,
+                   model_threads=1, out=str(tmp_path / 'eval'))
+    (run,) = out['runs']
+    assert run['events'], 'the untrained model drove 20 s without an infraction'
+    counts = {}
+    for e in run['events']:
+        counts[e['kind']] = counts.get(e['kind'], 0) + 1
+        assert e['severity'] in SEVERITIES and 0 <= e['time_s'] <= run['duration_s']
+    assert counts == {k: v for k, v in run['infractions'].items() if v}
+    assert [e['time_s'] for e in run['events']] == sorted(e['time_s'] for e in run['events'])
+    report = (tmp_path / 'eval' / 'report.md').read_text()
+    serious = [e for e in run['events'] if e['severity'] in ('severe', 'catastrophic')]
+    section = report.split('## Severe and catastrophic failures')[1].split('## Beside')[0]
+    assert section.count('| 1 | ClearNoon |') == len(serious)
+    for e in serious:
+        assert '| %s | %s |' % (e['kind'], e['severity']) in section
+
+
+def test_failure_table_lists_severe_and_catastrophic_events_only():
+    sys.path.insert(0, os.path.join(ROOT, 'python'))
+    from e2edrive.diagnostics import failure_table
+    ev = lambda kind, sev, t: {'kind': kind, 'severity': sev, 'time_s': t, 'x': 1.0, 'y': -2.5,
+                               'ego_speed_kmh': 18.04}
+    evaluation = {'runs': [
+        {'index': 0, 'weather': 'ClearSunset',
+         'events': [ev('lane_line_touch', 'minor', 1.0), ev('red_light_run', 'catastrophic', 9.5)]},
+        {'index': 1, 'weather': 'CloudyNoon', 'events': [ev('vehicle_collision', 'moderate', 3)]}]}
+    table = failure_table(evaluation)
+    assert table.splitlines()[2:] == [
+        '| 1 | ClearSunset | 9.5 | red_light_run | catastrophic | 18.0 | 1.0, -2.5 |']
+    assert failure_table({'runs': [{'index': 0, 'weather': 'ClearNoon'}]}) == '(none)'

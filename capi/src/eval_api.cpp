@@ -8,6 +8,7 @@
 
 #include "capi/src/api_guard.hpp"
 #include "capi/src/handle_registry.hpp"
+#include "capi/src/infraction_events.hpp"
 #include "core/eval/route_benchmark.hpp"
 #include "core/eval/topdown_video.hpp"
 #include "core/eval/trajectory_plot.hpp"
@@ -206,6 +207,20 @@ E2E_API e2e_status_t e2e_eval_get_trajectory(const e2e_eval_t* eval, int32_t ind
                                            " floats, the trajectory has " +
                                            std::to_string(t.size()));
     std::copy(t.begin(), t.end(), xy);
+  });
+}
+
+E2E_API e2e_status_t e2e_eval_get_events(const e2e_eval_t* eval, int32_t index, size_t first,
+                                         e2e_infraction_event_t* buf, size_t cap, size_t* n_out) {
+  return api_call("e2e_eval_get_events", [&] {
+    require_handle(eval, "eval");
+    const auto& runs = eval->result.runs;
+    if (index < 0 || static_cast<std::size_t>(index) >= runs.size()) {
+      fail(ErrorCode::kInvalidArg,
+           "index " + std::to_string(index) + " outside [0, " + std::to_string(runs.size()) + ")");
+    }
+    e2e::capi::copy_events_out(runs[static_cast<std::size_t>(index)].events, first, buf, cap,
+                               n_out);
   });
 }
 

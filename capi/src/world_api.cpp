@@ -6,6 +6,7 @@
 
 #include "capi/src/api_guard.hpp"
 #include "capi/src/handle_registry.hpp"
+#include "capi/src/infraction_events.hpp"
 #include "capi/src/world_handle.hpp"
 #include "capi/src/world_params.hpp"
 #include "core/world/infraction.hpp"
@@ -238,36 +239,7 @@ E2E_API e2e_status_t e2e_world_events(const e2e_world_t* world, size_t first,
                                       e2e_infraction_event_t* buf, size_t cap, size_t* n_out) {
   return api_call("e2e_world_events", [&] {
     const e2e_world& w = world_with_episode(world);
-    const auto& events = w.env.world().events();
-    const size_t n = first < events.size() ? events.size() - first : 0;
-    if (n_out) *n_out = n;
-    if (buf == nullptr) {
-      if (n_out == nullptr) fail(ErrorCode::kInvalidArg, "both buf and n_out are NULL");
-      return;
-    }
-    // The ABI's one rule (e2e_base.h): a short buffer gets nothing.
-    if (cap < n) {
-      fail(ErrorCode::kBufferTooSmall, "buf holds " + std::to_string(cap) + " events, there are " +
-                                           std::to_string(n) + " from index " +
-                                           std::to_string(first));
-    }
-    for (size_t i = 0; i < n; ++i) {
-      const e2e::world::InfractionEvent& e = events[first + i];
-      e2e_infraction_event_t v{};
-      v.kind = static_cast<int32_t>(e.kind);
-      v.severity = static_cast<int32_t>(e.severity);
-      v.time_s = e.time_s;
-      v.step = e.step;
-      v.x = e.x;
-      v.y = e.y;
-      v.ego_speed_kmh = e.ego_speed_kmh;
-      v.other = e.other;
-      v.collision = static_cast<int32_t>(e.collision);
-      v.impulse = e.impulse;
-      v.mark_type = static_cast<int32_t>(e.mark_type);
-      v.lane = e.lane;
-      buf[i] = v;
-    }
+    e2e::capi::copy_events_out(w.env.world().events(), first, buf, cap, n_out);
   });
 }
 

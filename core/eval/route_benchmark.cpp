@@ -90,6 +90,7 @@ RunResult drive_run(const BenchmarkConfig& config, int index, DrivingAgent& agen
   r.steps = world.measurements().step;
   r.failures = world.counters().failures;
   r.infractions = world.counters().by_kind;
+  r.events = world.events();
   return r;
 }
 

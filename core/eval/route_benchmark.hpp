@@ -50,6 +50,9 @@ struct RunResult {
   // The ego's path: x, y (m) at the start, every kTrajectoryEveryS of simulated time and at the
   // end, as x0, y0, x1, y1, ...
   std::vector<float> trajectory;
+  // Every infraction of the run, in order (the world's event stream): where each failure
+  // happened, at what speed, which is what a researcher reads after the counts.
+  std::vector<world::InfractionEvent> events;
 };
 
 inline constexpr double kTrajectoryEveryS = 0.5;

@@ -456,6 +456,9 @@ def _declare_eval(lib):
     # e2e_status_t e2e_eval_get_trajectory(const e2e_eval_t* eval, int32_t index, float* xy, size_t cap_floats, size_t* needed_floats);
     _fn(lib, 'e2e_eval_get_trajectory', c_status, VP, C.c_int32, P(C.c_float), C.c_size_t,
         P(C.c_size_t))
+    # e2e_status_t e2e_eval_get_events(const e2e_eval_t* eval, int32_t index, size_t first, e2e_infraction_event_t* buf, size_t cap, size_t* n_out);
+    _fn(lib, 'e2e_eval_get_events', c_status, VP, C.c_int32, C.c_size_t, P(InfractionEvent),
+        C.c_size_t, P(C.c_size_t))
     # e2e_status_t e2e_eval_draw_trajectories(const e2e_eval_t* eval, const char* path, double pixels_per_m);
     _fn(lib, 'e2e_eval_draw_trajectories', c_status, VP, C.c_char_p, C.c_double)
 

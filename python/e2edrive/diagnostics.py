@@ -4,6 +4,8 @@
   route: passed, or where the run ended there: wrong_turn (it left the route there), stuck,
   collision, time_limit (with _before when it ended on the road before the junction);
   not_reached after that. With junction_table() as a markdown table.
+- failure_table(evaluation): every severe and catastrophic failure of the runs (the events
+  evaluation.json keeps per run): run, weather, time, kind, speed and place, as markdown.
 - offline_errors(checkpoint, set_dir): a trained model's offline error on a prepared set by
   high-level command and by bin of the expert's steering (mean squared and absolute steering
   error, mean predicted and expert steering, brake error). With offline_table().
@@ -68,6 +70,20 @@ def junction_table(outcomes):
             k + 1, first['command'], passed, reached,
             ', '.join('%s %d' % kv for kv in sorted(ended.items())) or '-'))
     return '\n'.join(lines)
+
+
+def failure_table(evaluation, severities=('severe', 'catastrophic')):
+    """Markdown: one row per event of the given severities in the runs' "events", in run order;
+    (none) when there is none."""
+    lines = ['| Run | Weather | Time s | Failure | Severity | Speed km/h | x, y m |',
+             '| --- | --- | --- | --- | --- | --- | --- |']
+    for run in evaluation['runs']:
+        for e in run.get('events', []):
+            if e['severity'] in severities:
+                lines.append('| %d | %s | %.1f | %s | %s | %.1f | %.1f, %.1f |' % (
+                    run['index'] + 1, run['weather'], e['time_s'], e['kind'], e['severity'],
+                    e['ego_speed_kmh'], e['x'], e['y']))
+    return '\n'.join(lines) if len(lines) > 2 else '(none)'
 
 
 def _bin_name(lo, hi):

@@ -13,7 +13,7 @@ from ._lib import load
 from .atomic import remove_stale_temporaries, write_text_atomic
 from .errors import check
 from .paper_tables import completion_table, failures_table
-from .world import INFRACTION_KINDS, ROUTES, SEVERITIES, infraction_names
+from .world import INFRACTION_KINDS, ROUTES, SEVERITIES, event_dict, infraction_names
 
 OUT_FILES = ('evaluation.json', 'report.md', 'trajectories.png', 'run1.mp4')
 
@@ -50,6 +50,23 @@ def _trajectory(lib, handle, index):
     xy = (C.c_float * needed.value)()
     check(lib.e2e_eval_get_trajectory(handle, index, xy, needed.value, C.byref(needed)))
     return [[round(xy[k], 2), round(xy[k + 1], 2)] for k in range(0, needed.value, 2)]
+
+
+def _events(lib, handle, index):
+    """Run `index`'s infraction events as dicts (World.events()'s), in order."""
+    n = C.c_size_t()
+    check(lib.e2e_eval_get_events(handle, index, 0, None, 0, C.byref(n)))
+    if n.value == 0:
+        return []
+    buf = (_capi.InfractionEvent * n.value)()
+    check(lib.e2e_eval_get_events(handle, index, 0, buf, n.value, C.byref(n)))
+    out = []
+    for e in buf:
+        d = event_dict(lib, e)
+        for k, digits in (('time_s', 2), ('x', 2), ('y', 2), ('ego_speed_kmh', 1), ('impulse', 1)):
+            d[k] = round(d[k], digits)
+        out.append(d)
+    return out
 
 
 def agent_label(agent):
@@ -90,6 +107,10 @@ def report_markdown(result, agent, settings, video='run1.mp4', maneuvers=None):
                   'How many runs passed each junction of the route and how the others ended there '
                   '(wrong_turn: it left the route there; _before: on the road before it):', '',
                   junction_table(junction_outcomes(result, maneuvers))]
+    from .diagnostics import failure_table
+    lines += ['', '## Severe and catastrophic failures', '',
+              'Each one, where and at what speed it happened (every event of a run, minor and '
+              'moderate too, is in evaluation.json):', '', failure_table(result)]
     lines += ['', '## Beside the paper', '',
               'Table 3 (route completion):', '', completion_table({label + ' (ours)': result}),
               '', 'Table 4 (failures per run):', '', failures_table({label + ' (ours)': result}),
@@ -107,7 +128,7 @@ def evaluate(agent='autopilot', town='town2', route='default', runs=10, vehicles
     total, message) -> truthy to cancel, optional. brake_threshold, sequence_interval and
     model_threads set a model's driver (docs/EVALUATE.md). Returns {"runs": [...], "summary":
     {...}} (plus "video_frames" with a video); each run has its "trajectory" ([x, y] every
-    0.5 s). out=DIR also writes the files of OUT_FILES there (the video as run1.mp4 unless
+    0.5 s) and its "events" (every infraction: kind, severity, time_s, x, y, ego_speed_kmh, ...). out=DIR also writes the files of OUT_FILES there (the video as run1.mp4 unless
     `video` names another path)."""
     lib = load()
     p = _capi.EvalParams()
@@ -172,6 +193,7 @@ def evaluate(agent='autopilot', town='town2', route='default', runs=10, vehicles
             check(lib.e2e_eval_get_run(out_handle, i, C.byref(r)))
             result['runs'].append(_run_dict(r, names, lib))
             result['runs'][-1]['trajectory'] = _trajectory(lib, out_handle, i)
+            result['runs'][-1]['events'] = _events(lib, out_handle, i)
         if video:
             result['video_frames'] = s.video_frames
         if out is not None:

@@ -51,6 +51,15 @@ def infraction_names():
     return [lib.e2e_infraction_name(k).decode() for k in range(INFRACTION_KINDS)]
 
 
+def event_dict(lib, e):
+    """An e2e_infraction_event_t as the dict World.events() and evaluation runs give."""
+    return {'kind': lib.e2e_infraction_name(e.kind).decode(),
+            'severity': lib.e2e_severity_name(e.severity).decode(), 'time_s': e.time_s,
+            'step': e.step, 'x': e.x, 'y': e.y, 'ego_speed_kmh': e.ego_speed_kmh,
+            'other': e.other, 'collision': e.collision, 'impulse': e.impulse,
+            'mark_type': e.mark_type, 'lane': e.lane}
+
+
 def next_seed(seed):
     """The seed a reset without one uses after `seed` (SplitMix64, as the engine's auto-reset)."""
     out = C.c_uint64()
@@ -188,12 +197,7 @@ class World(Handle):
             return []
         buf = (_capi.InfractionEvent * n.value)()
         check(self._lib.e2e_world_events(self, first, buf, n.value, C.byref(n)))
-        lib = self._lib
-        return [{'kind': lib.e2e_infraction_name(e.kind).decode(),
-                 'severity': lib.e2e_severity_name(e.severity).decode(), 'time_s': e.time_s,
-                 'step': e.step, 'x': e.x, 'y': e.y, 'ego_speed_kmh': e.ego_speed_kmh,
-                 'other': e.other, 'collision': e.collision, 'impulse': e.impulse,
-                 'mark_type': e.mark_type, 'lane': e.lane} for e in buf]
+        return [event_dict(self._lib, e) for e in buf]
 
     def score(self):
         """{"completed", "route_completion", "penalty", "route_score"} (CARLA leaderboard)."""

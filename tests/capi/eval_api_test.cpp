@@ -1,8 +1,9 @@
 // The evaluation part of the C ABI as a C program uses it: defaults of the driver fields,
-// trajectories with the size-query convention, the trajectory plot, and checkpoint agents (one
-// that drives, and bad paths with their status and message).
+// trajectories and infraction events with the size-query convention, the trajectory plot, and
+// checkpoint agents (one that drives, and bad paths with their status and message).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -117,6 +118,58 @@ TEST(EvalApi, CheckpointAgentDrivesAndBadPathsAreNamed) {
   p.model_threads = -1;
   EXPECT_EQ(e2e_eval_run(&p, &eval), E2E_ERR_INVALID_ARG);
   EXPECT_EQ(eval, nullptr);
+  fs::remove_all(dir);
+}
+
+// A run's events are its infraction counts one by one, with the size-query and short-buffer rules
+// of e2e_base.h. (An untrained model does not move: the run has no event; the Python test
+// bindings_tests/test_evaluate_cli.py drives one that steers off the road.)
+TEST(EvalApi, EventsAreTheRunsInfractionsOneByOne) {
+  const fs::path dir = temp_dir();
+  const std::string checkpoint = (dir / "best.e2e").string();
+  e2e_model_params_t mp;
+  ASSERT_EQ(e2e_model_default_params(&mp), E2E_OK);
+  mp.threads = 1;
+  e2e_model_t* model = nullptr;
+  ASSERT_EQ(e2e_model_create("cnn", &mp, &model), E2E_OK) << last_error();
+  ASSERT_EQ(e2e_model_save(model, checkpoint.c_str()), E2E_OK) << last_error();
+  e2e_model_destroy(model);
+
+  e2e_eval_params_t p = short_run(checkpoint.c_str());
+  p.time_limit_s = 3.0;
+  e2e_eval_t* eval = nullptr;
+  ASSERT_EQ(e2e_eval_run(&p, &eval), E2E_OK) << last_error();
+  e2e_eval_run_result_t r;
+  r.struct_size = sizeof r;
+  ASSERT_EQ(e2e_eval_get_run(eval, 0, &r), E2E_OK);
+  size_t n = 0;
+  ASSERT_EQ(e2e_eval_get_events(eval, 0, 0, nullptr, 0, &n), E2E_OK) << last_error();
+  std::vector<e2e_infraction_event_t> events(n + 1);
+  if (n > 0) {
+    EXPECT_EQ(e2e_eval_get_events(eval, 0, 0, events.data(), n - 1, &n), E2E_ERR_BUFFER_TOO_SMALL);
+  }
+  ASSERT_EQ(e2e_eval_get_events(eval, 0, 0, events.data(), events.size(), &n), E2E_OK);
+  events.resize(n);
+  std::array<int, E2E_INFRACTION_KIND_CAPACITY> by_kind{};
+  double last_time = 0;
+  for (const e2e_infraction_event_t& e : events) {
+    ASSERT_GE(e.kind, 0);
+    ASSERT_LT(e.kind, E2E_INFRACTION_KIND_CAPACITY);
+    ++by_kind[static_cast<size_t>(e.kind)];
+    EXPECT_GE(e.time_s, last_time);  // in order
+    EXPECT_LE(e.time_s, r.duration_s);
+    last_time = e.time_s;
+  }
+  for (size_t k = 0; k < by_kind.size(); ++k) EXPECT_EQ(by_kind[k], r.infractions[k]) << k;
+  // From an index on; past the end: none.
+  size_t rest = 0;
+  ASSERT_EQ(e2e_eval_get_events(eval, 0, 1, nullptr, 0, &rest), E2E_OK);
+  EXPECT_EQ(rest, n > 0 ? n - 1 : 0);
+  ASSERT_EQ(e2e_eval_get_events(eval, 0, n + 5, nullptr, 0, &rest), E2E_OK);
+  EXPECT_EQ(rest, 0u);
+  EXPECT_EQ(e2e_eval_get_events(eval, 1, 0, nullptr, 0, &rest), E2E_ERR_INVALID_ARG);
+  EXPECT_EQ(e2e_eval_get_events(eval, 0, 0, nullptr, 0, nullptr), E2E_ERR_INVALID_ARG);
+  e2e_eval_destroy(eval);
   fs::remove_all(dir);
 }
 

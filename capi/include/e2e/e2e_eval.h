@@ -91,6 +91,11 @@ E2E_API e2e_status_t e2e_eval_get_run(const e2e_eval_t* eval, int32_t index,
  * E2E_ERR_BUFFER_TOO_SMALL. */
 E2E_API e2e_status_t e2e_eval_get_trajectory(const e2e_eval_t* eval, int32_t index, float* xy,
                                              size_t cap_floats, size_t* needed_floats);
+/* Run `index`'s infraction events (every failure, in order: kind, severity, time, where, speed)
+ * from index `first` on, as e2e_world_events gives a world's: *n_out gets how many there are
+ * from `first`; buf NULL is a size query, a short buffer E2E_ERR_BUFFER_TOO_SMALL. */
+E2E_API e2e_status_t e2e_eval_get_events(const e2e_eval_t* eval, int32_t index, size_t first,
+                                         e2e_infraction_event_t* buf, size_t cap, size_t* n_out);
 /* Every run's trajectory on the town map (with the route when all runs share it, and a legend)
  * as a PNG at `path`, written atomically; pixels_per_m in (0, 20] (0: 3). E2E_ERR_IO naming the
  * path if it cannot be written. */
