@@ -7,7 +7,8 @@ set(E2E_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=und
                    -fno-omit-frame-pointer)
 set(E2E_FUZZ_LIB_FLAGS -fsanitize=fuzzer-no-link,address,undefined
                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-foreach(lib e2e_base e2e_map)
+# e2e_nn whole: a checkpoint's or an .npz's weights are read into a Model built from a spec.
+foreach(lib e2e_base e2e_map e2e_nn)
   target_compile_options(${lib} PRIVATE ${E2E_FUZZ_LIB_FLAGS})
 endforeach()
 
@@ -21,7 +22,7 @@ add_library(e2e_fuzz_data_readers STATIC
   ${CMAKE_SOURCE_DIR}/core/data/augmentation.cpp ${CMAKE_SOURCE_DIR}/core/data/episode_meta.cpp
   ${CMAKE_SOURCE_DIR}/core/data/json_text.cpp ${CMAKE_SOURCE_DIR}/core/data/log_row.cpp
   ${CMAKE_SOURCE_DIR}/core/data/recording.cpp ${CMAKE_SOURCE_DIR}/core/data/recording_layout.cpp
-  ${CMAKE_SOURCE_DIR}/core/data/training_index.cpp)
+  ${CMAKE_SOURCE_DIR}/core/data/training_index.cpp ${CMAKE_SOURCE_DIR}/core/data/training_set.cpp)
 target_link_libraries(e2e_fuzz_data_readers PUBLIC e2e_base Eigen3::Eigen opencv_core opencv_imgproc
                                                    OpenMP::OpenMP_CXX)
 foreach(lib e2e_fuzz_nn_io e2e_fuzz_data_readers)
@@ -43,3 +44,14 @@ e2e_fuzz_target(fuzz_json e2e_fuzz_data_readers)
 e2e_fuzz_target(fuzz_log_row e2e_fuzz_data_readers)
 e2e_fuzz_target(fuzz_training_index e2e_fuzz_data_readers)
 e2e_fuzz_target(fuzz_dataset e2e_fuzz_data_readers)
+e2e_fuzz_target(fuzz_set_json e2e_fuzz_data_readers)
+e2e_fuzz_target(fuzz_checkpoint e2e_nn)
+e2e_fuzz_target(fuzz_npz_weights e2e_nn)
+
+# Writes the seeds of the checkpoint and npz_weights targets with the project's own writers
+# (encode_checkpoint, encode_npz_weights) from the models in nn_fuzz_models.hpp:
+#   cmake --build build-fuzz --target write_nn_seeds && build-fuzz/tests/fuzz/write_nn_seeds tests/fuzz/corpus
+add_executable(write_nn_seeds write_nn_seeds.cpp)
+target_compile_options(write_nn_seeds PRIVATE ${E2E_WARNINGS} -fsanitize=address,undefined)
+target_link_options(write_nn_seeds PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+target_link_libraries(write_nn_seeds PRIVATE e2e_nn)

@@ -1,6 +1,7 @@
 #include "core/nn/io/checkpoint.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "core/base/atomic_file.hpp"
@@ -16,11 +17,15 @@ constexpr std::size_t kMaxSpecBytes = 1 << 20;
 constexpr std::size_t kMaxNameBytes = 256;
 constexpr std::uint32_t kMaxTensors = 4096;
 constexpr std::uint32_t kMaxRank = 8;
+// The weights a file's spec may need beyond those the file holds: a small mismatch is still
+// built and reported tensor by tensor; a few bytes cannot ask for gigabytes (16 MB at most here).
+constexpr std::size_t kWeightSlack = std::size_t{1} << 20;
 
 struct Header {
   std::string spec;
   std::uint64_t seed = 0, steps = 0;
   std::uint32_t tensors = 0;
+  std::size_t weights = 0;  // the floats of every tensor, counted by verify()
 };
 
 [[noreturn]] void mismatch(const std::string& source, const std::string& what) {
@@ -48,8 +53,10 @@ Header read_header(ByteReader& r) {
 }
 
 // Walks the tensors; with a model, checks each against its parameters and copies it in.
-void read_tensors(ByteReader& r, const Header& h, Model* model) {
+// Returns the weights the file holds.
+std::size_t read_tensors(ByteReader& r, const Header& h, Model* model) {
   ParameterSet* p = model != nullptr ? &model->parameters() : nullptr;
+  std::size_t weights = 0;
   if (p != nullptr && h.tensors != p->infos().size())
     mismatch(r.source(), "the file has " + std::to_string(h.tensors) + " tensors, its spec needs " +
                              std::to_string(p->infos().size()));
@@ -67,8 +74,15 @@ void read_tensors(ByteReader& r, const Header& h, Model* model) {
         fail(ErrorCode::kFormat, r.source() + ": tensor '" + name + "' dimension " +
                                      std::to_string(d) + " is implausible: the file is corrupt");
       shape.push_back(static_cast<int>(d));
+      // 12 bytes a float (the value and Adam's two moments): a count whose bytes would wrap
+      // around 64 bits (eight dimensions of 2^28) must not read as a small tensor.
+      if (d != 0 && count > SIZE_MAX / 12 / d)
+        fail(ErrorCode::kFormat, r.source() + ": tensor '" + name + "' of shape " +
+                                     shape_string(shape) +
+                                     "... has too many elements: the file is corrupt");
       count *= d;
     }
+    weights += count;
     if (p == nullptr) {
       r.bytes(count * 12, "tensor '" + name + "'");
       continue;
@@ -90,6 +104,7 @@ void read_tensors(ByteReader& r, const Header& h, Model* model) {
   if (r.remaining() > 4)
     fail(ErrorCode::kFormat, r.source() + ": " + std::to_string(r.remaining() - 4) +
                                  " unexpected bytes after the tensors: the file is corrupt");
+  return weights;
 }
 
 // Structure first (so a short file is reported as truncated), then the checksum (corrupt),
@@ -102,7 +117,7 @@ Header verify(ByteReader& r, std::string_view bytes) {
     fail(ErrorCode::kFormat, r.source() + ": not an e2edrive model checkpoint (bad magic number)");
   Header h = read_header(r);
   const std::size_t tensors_at = r.offset();
-  read_tensors(r, h, nullptr);
+  h.weights = read_tensors(r, h, nullptr);
   const std::uint32_t stored = r.u32("the checksum");
   const std::uint32_t computed = crc32(bytes.substr(0, bytes.size() - 4));
   if (stored != computed)
@@ -153,7 +168,16 @@ std::unique_ptr<Model> decode_checkpoint(std::string_view bytes, const std::stri
   }
   ModelOptions o = options;
   o.seed = h.seed;
-  auto model = std::make_unique<Model>(std::move(spec), o);
+  // A spec that needs far more weights than the file holds is refused before they are allocated.
+  o.max_parameters = h.weights + kWeightSlack;
+  std::unique_ptr<Model> model;
+  try {
+    model = std::make_unique<Model>(std::move(spec), o);
+  } catch (const Error& e) {
+    if (e.code() == ErrorCode::kOutOfMemory)
+      mismatch(source, "the file holds " + std::to_string(h.weights) + " weights, " + e.what());
+    fail(ErrorCode::kFormat, source + ": " + e.what());
+  }
   read_tensors(r, h, model.get());
   model->optimizer().set_steps(h.steps);
   model->parameters().mark_changed();

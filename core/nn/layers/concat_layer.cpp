@@ -1,4 +1,6 @@
+#include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "core/base/error.hpp"
 #include "core/nn/layers/layer_factory.hpp"
@@ -45,10 +47,14 @@ std::unique_ptr<Layer> make_concat_layer(std::string name, const Dims& in,
   if (in.image)
     fail(ErrorCode::kFormat,
          "concat needs a flat input, got " + in.str() + " (add flatten before it)");
-  int size = in.c;
+  // In 64 bits: a flattened image near INT_MAX values and the inputs would overflow an int.
+  std::int64_t size = in.c;
   for (const FeatureSlice& s : slices) size += s.size;
-  return std::make_unique<ConcatLayer>(std::move(name), in, Dims{1, 1, size, false},
-                                       std::move(slices));
+  if (size > std::numeric_limits<int>::max())
+    fail(ErrorCode::kFormat, "concat gives " + std::to_string(size) + " values, more than " +
+                                 std::to_string(std::numeric_limits<int>::max()));
+  return std::make_unique<ConcatLayer>(
+      std::move(name), in, Dims{1, 1, static_cast<int>(size), false}, std::move(slices));
 }
 
 }  // namespace e2e::nn

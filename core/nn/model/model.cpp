@@ -37,6 +37,12 @@ const char* non_finite_name(float v) {
 Model::Model(ModelSpec spec, const ModelOptions& options)
     : spec_(std::move(spec)), options_(options), threads_(resolve_threads(options.threads)) {
   build_layers();
+  std::size_t weights = 0;
+  for (const ParameterInfo& p : params_.infos()) weights += p.size;
+  if (weights > options_.max_parameters)
+    fail(ErrorCode::kOutOfMemory, "the model spec's layers need " + std::to_string(weights) +
+                                      " weights, more than the " +
+                                      std::to_string(options_.max_parameters) + " allowed");
   params_.allocate();
   initialize_parameters(params_, options_.seed);
   adam_.reset(params_.count());
@@ -259,7 +265,9 @@ void Model::add_flops(std::size_t k, bool backward) {
 // The runs planned last, front to back.
 void Model::run_forward(const RunContext& ctx) {
   const std::size_t n = layers_.size();
-  for (const auto& [i, j] : runs_) {
+  for (const auto& run : runs_) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const std::size_t i = run.first, j = run.second;
     // The clock is read only while profiling: this runs on every step.
     const auto start =
         profiling_ ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
@@ -315,7 +323,7 @@ void Model::backward(const BatchView& in) {
 void Model::run_backward(const RunContext& ctx) {
   const std::size_t n = layers_.size();
   for (auto run = runs_.rbegin(); run != runs_.rend(); ++run) {
-    const auto [i, j] = *run;
+    const std::size_t i = run->first, j = run->second;  // captured below: see run_forward
     // The clock is read only while profiling: this runs on every step.
     const auto start =
         profiling_ ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};

@@ -24,6 +24,10 @@ struct ModelOptions {
   int threads = 0;         // 0: every core
   AdamConfig adam;
   double clip_norm = 0;  // clip gradients to this global L2 norm; 0: no clipping
+  // A spec whose weights outnumber this is refused (Error kOutOfMemory) before they are
+  // allocated: the checkpoint reader allows the weights its file holds, so that a small file
+  // cannot ask for gigabytes.
+  std::size_t max_parameters = SIZE_MAX;
 };
 
 struct BatchView {

@@ -1,4 +1,5 @@
 // Turns the spec's layer list into layers, checking that each fits its input.
+#include <limits>
 #include <string>
 
 #include "core/base/error.hpp"
@@ -39,6 +40,12 @@ std::vector<FeatureSlice> concat_slices(const ModelSpec& s, const LayerSpec& l) 
 
 void Model::build_layers() {
   Dims d{spec_.image_h, spec_.image_w, spec_.image_c, true};
+  // Sizes are ints in the layers and kernels: an image or a layer output past INT_MAX values (a
+  // spec from a hostile checkpoint) would overflow them.
+  constexpr std::size_t kMaxValues = std::numeric_limits<int>::max();
+  if (d.size() > kMaxValues)
+    spec_error(spec_.layers.front(), "the image " + d.str() + " has " + std::to_string(d.size()) +
+                                         " values, more than " + std::to_string(kMaxValues));
   int convs = 0, denses = 0, lstms = 0, others = 0;
   for (std::size_t at = 0; at < spec_.layers.size(); ++at) {
     const LayerSpec& l = spec_.layers[at];
@@ -101,6 +108,9 @@ void Model::build_layers() {
     if (layers_.empty() && !layer->reads_bytes())
       spec_error(l, "the first layer must be crop or normalise, which read the camera's bytes");
     d = layer->out_dims();
+    if (d.size() > kMaxValues)
+      spec_error(l, "the layer gives " + d.str() + ", " + std::to_string(d.size()) +
+                        " values per row, more than " + std::to_string(kMaxValues));
     layers_.push_back(std::move(layer));
   }
   head_ = layers_.size();
@@ -115,6 +125,11 @@ void Model::build_layers() {
                          " needs an lstm to turn the time steps into one prediction");
   if (d.image)
     spec_error(last, "the model must end in a flat vector (flatten, dense), not " + d.str());
+  // As many as a dense layer may have units (model_spec.cpp): each output has a loss weight.
+  constexpr int kMaxOutputs = 1 << 16;
+  if (d.c > kMaxOutputs)
+    spec_error(last, "the model gives " + std::to_string(d.c) + " outputs, more than " +
+                         std::to_string(kMaxOutputs));
   if (!spec_.outputs.empty() && static_cast<int>(spec_.outputs.size()) != d.c)
     spec_error(last, "output names " + std::to_string(spec_.outputs.size()) +
                          " values but the last layer gives " + std::to_string(d.c));

@@ -2,6 +2,8 @@
 
 #include <cctype>
 #include <charconv>
+#include <cstdint>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -191,6 +193,7 @@ ModelSpec parse_model_spec(std::string_view text) {
   bool have_name = false, have_image = false, have_sequence = false, have_output = false,
        have_horizon = false;
   std::set<std::string, std::less<>> names;
+  std::int64_t input_values = 0;
   int line_no = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {
@@ -232,6 +235,11 @@ ModelSpec parse_model_spec(std::string_view text) {
       if (!names.insert(std::string(w[1])).second)
         p.error("input '" + std::string(w[1]) + "' is declared twice");
       s.vectors.push_back({std::string(w[1]), p.positive(w[2], "input size")});
+      // features_per_step() is an int.
+      input_values += s.vectors.back().size;
+      if (input_values > std::numeric_limits<int>::max())
+        p.error("the inputs have more than " + std::to_string(std::numeric_limits<int>::max()) +
+                " values per step");
     } else if (op == "sequence") {
       if (have_sequence) p.error("sequence is given twice");
       if (w.size() != 2) p.error("sequence takes the number of time steps");

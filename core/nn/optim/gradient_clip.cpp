@@ -7,7 +7,7 @@ namespace e2e::nn {
 double clip_by_global_norm(float* grads, std::size_t n, double max_norm) {
   double sum = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double g = grads[i];
+    const double g = static_cast<double>(grads[i]);
     sum += g * g;
   }
   const double norm = std::sqrt(sum);
