@@ -62,8 +62,9 @@ EpisodeMeta read_meta(const std::string& path) {
   for (const JsonValue& c : v.at("cameras", path).items) {
     render::CameraSpec s;
     s.name = c.at("name", path).as_string(path + " cameras.name");
-    s.width = static_cast<int>(c.at("width", path).as_int(path + " cameras.width"));
-    s.height = static_cast<int>(c.at("height", path).as_int(path + " cameras.height"));
+    // As a set's image size (training_set.cpp): 2^32 + 200 must not read as 200.
+    s.width = c.at("width", path).as_int_in(path + " cameras.width", 1, 1 << 16);
+    s.height = c.at("height", path).as_int_in(path + " cameras.height", 1, 1 << 16);
     m.cameras.push_back(s);
   }
   m.software_version = v.at("software_version", path).as_string(path + " software_version");

@@ -289,6 +289,14 @@ std::int64_t JsonValue::as_int(const std::string& source) const {
   return v;
 }
 
+int JsonValue::as_int_in(const std::string& source, int lo, int hi) const {
+  const std::int64_t v = as_int(source);
+  if (v < lo || v > hi)
+    fail(ErrorCode::kFormat, source + ": expected an integer from " + std::to_string(lo) + " to " +
+                                 std::to_string(hi) + ", got " + text);
+  return static_cast<int>(v);
+}
+
 std::uint64_t JsonValue::as_uint64(const std::string& source) const {
   std::uint64_t v = 0;
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);

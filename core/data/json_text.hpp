@@ -48,6 +48,8 @@ struct JsonValue {
   bool has(std::string_view key) const { return members.find(key) != members.end(); }
   double as_double(const std::string& source) const;
   std::int64_t as_int(const std::string& source) const;
+  // An integer in [lo, hi]: a field read into an int must not wrap around.
+  int as_int_in(const std::string& source, int lo, int hi) const;
   std::uint64_t as_uint64(const std::string& source) const;
   const std::string& as_string(const std::string& source) const;
 };
