@@ -224,3 +224,15 @@ def test_cli_map_info_of_a_clean_map_has_no_warnings():
     r = cli('map', 'info', 'town2', '--json', '--strict')
     assert r.returncode == 0 and r.stderr == '', r.stderr
     assert json.loads(r.stdout)['warnings'] == []
+
+
+def test_locate_with_height_picks_the_bridge_or_the_road_below():
+    # tests/data/map/bridge.xodr: road "bridge" crosses 6.5 m over road "ground" at the origin.
+    with Map(os.path.join(MAP_DATA, 'bridge.xodr')) as m:
+        below = m.locate(0.5, -1.0, -math.pi / 4, z=0.0)
+        above = m.locate(0.5, -1.0, -math.pi / 4, z=6.6)
+        assert below['road'] == 'ground' and abs(below['z']) < 1e-9
+        assert above['road'] == 'bridge' and abs(above['z'] - 6.5) < 1e-6
+        # Without z: the planar answer (by heading), and the dict keeps its keys.
+        flat = m.locate(0.5, -1.0, -math.pi / 4)
+        assert flat['road'] == 'bridge' and 'z' not in flat

@@ -43,6 +43,7 @@ void fill_location(const e2e::map::Location& loc, e2e_location_t* out) {
     v.heading_error = loc.heading_error;
     v.in_junction = loc.in_junction;
     v.speed_limit_kmh = loc.speed_limit_kmh;
+    v.z = loc.z;
   } else {
     v.lane_index = -1;
     v.road_index = -1;
@@ -96,6 +97,21 @@ E2E_API e2e_status_t e2e_map_locate(const e2e_map_t* map, double x, double y, do
   return api_call("e2e_map_locate", [&] {
     require_handle(map, "map");
     fill_location(locate(map->network, x, y, yaw), out);
+  });
+}
+
+E2E_API e2e_status_t e2e_map_locate_3d(const e2e_map_t* map, double x, double y, double z,
+                                       double yaw, e2e_location_t* out) {
+  return api_call("e2e_map_locate_3d", [&] {
+    require_handle(map, "map");
+    require_finite(x, "x");
+    require_finite(y, "y");
+    require_finite(z, "z");
+    // As for e2e_map_locate, a NaN yaw means "no heading known".
+    const e2e::map::RoadNetwork& net = map->network;
+    fill_location(std::isnan(yaw) ? net.locate_3d(x, y, z, e2e::map::LaneSet::kDrivable)
+                                  : net.locate_3d(x, y, z, yaw),
+                  out);
   });
 }
 

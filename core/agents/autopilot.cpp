@@ -169,7 +169,10 @@ double Autopilot::desired_accel(const world::World& world) {
   }
   // Vehicles in the corridor in front: going the same way (any lane geometry), or right ahead.
   const double c = std::cos(m.pose.yaw), sn = std::sin(m.pose.yaw);
+  const bool relief = world.network().has_relief();
   for (const world::TrafficVehicle& o : world.traffic().vehicles()) {
+    // A car on another level (under or over a bridge) is in no corridor of ours.
+    if (relief && std::abs(o.z - m.pose.position.z) > map::kSameLevelM) continue;
     const double ex = o.x - m.pose.position.x, ey = o.y - m.pose.position.y;
     const double ahead = c * ex + sn * ey, side = -sn * ex + c * ey;
     const double rel_heading = std::abs(wrap(o.yaw - m.pose.yaw));

@@ -120,6 +120,11 @@ void Cameras::take_snapshot(const world::World& world) {
     v.pose.position.y = pose_->y;
     v.pose.yaw = pose_->yaw;
     v.pose.rotation = {std::cos(pose_->yaw / 2), 0, 0, std::sin(pose_->yaw / 2)};
+    // With relief the pose stands on the lane its heading picks (the deck, or the road below).
+    if (world.network().has_relief()) {
+      const map::Location loc = world.network().locate(pose_->x, pose_->y, pose_->yaw);
+      v.pose.position.z = loc.lane != map::kNoLane ? loc.z : 0.0;
+    }
   }
 }
 

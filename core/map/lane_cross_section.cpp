@@ -1,9 +1,11 @@
 #include "core/map/lane_cross_section.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "core/map/odr_lookup.hpp"
+#include "core/map/road_profile.hpp"
 
 namespace e2e::map {
 
@@ -71,6 +73,17 @@ LanePoint cross_section(const ReferenceLine& ref, const odr::Road& road, std::si
   p.heading = r.hdg + std::atan2(dtc, 1 - r.curvature * tc) + (forward ? 0 : std::numbers::pi);
   p.heading = std::remainder(p.heading, 2 * std::numbers::pi);
   p.width = hi - lo;
+  if (!road.elevation.empty() || !road.superelevation.empty()) {
+    double slope = 0;
+    const double h = road_height(road, s, &slope);
+    const double lean = std::sin(road_roll(road, s));
+    p.z = h + tc * lean;
+    p.z_left = h + (forward ? hi : lo) * lean;
+    p.z_right = h + (forward ? lo : hi) * lean;
+    // Along the centre line a metre of s is (1 - k t) metres of lane.
+    const double along = std::max(1e-3, 1 - r.curvature * tc);
+    p.grade = (forward ? slope : -slope) / along;
+  }
   return p;
 }
 

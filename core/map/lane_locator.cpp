@@ -20,6 +20,7 @@ double wrap(double a) {
 
 void LaneLocator::build(const std::vector<Lane>& lanes, bool drivable_only) {
   quads_.clear();
+  has_height_ = false;
   double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
   double max_x = -min_x, max_y = -min_x;
   for (const Lane& lane : lanes) {
@@ -50,6 +51,14 @@ void LaneLocator::build(const std::vector<Lane>& lanes, bool drivable_only) {
       q.hwb = b.width / 2;
       q.ha = a.heading;
       q.hb = b.heading;
+      auto lean = [](const LanePoint& p) {
+        return p.width > 1e-9 ? (p.z_left - p.z_right) / p.width : 0.0;
+      };
+      q.za = a.z;
+      q.zb = b.z;
+      q.la = lean(a);
+      q.lb = lean(b);
+      has_height_ = has_height_ || a.z != 0 || b.z != 0 || q.la != 0 || q.lb != 0;
       q.lane = lane.id;
       q.sample = static_cast<std::uint32_t>(i);
       quads_.push_back(q);
@@ -132,19 +141,30 @@ LocatorHit LaneLocator::probe(const Quad& q, double x, double y, double* outside
   hit.offset = (x - fx) * -qy + (y - fy) * qx;
   hit.half_width = q.hwa + hit.u * (q.hwb - q.hwa);
   hit.heading = wrap(q.ha + hit.u * wrap(q.hb - q.ha));
+  hit.z = q.za + hit.u * (q.zb - q.za) + hit.offset * (q.la + hit.u * (q.lb - q.la));
   const double lateral = std::max(0.0, std::abs(hit.offset) - hit.half_width);
   hit.inside = along == 0 && lateral <= 1e-9;
   *outside = hit.inside ? 0 : std::hypot(along, lateral);
   return hit;
 }
 
-void LaneLocator::scan_cell(int cx, int cy, double x, double y, LocatorHit* best,
+double LaneLocator::level_gap(const LocatorHit& hit, const double* z) const {
+  if (z == nullptr || !has_height_) return 0;
+  return std::max(0.0, std::abs(*z - hit.z) - kSameLevelM);
+}
+
+void LaneLocator::scan_cell(int cx, int cy, double x, double y, const double* z, LocatorHit* best,
                             double* best_outside) const {
   const std::size_t c =
       static_cast<std::size_t>(cy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cx);
   for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
     double outside;
     LocatorHit hit = probe(quads_[cell_items_[k]], x, y, &outside);
+    const double gap = level_gap(hit, z);
+    if (gap > 0) {
+      outside = std::hypot(outside, gap);
+      hit.inside = false;
+    }
     if (outside < *best_outside) {
       *best = hit;
       *best_outside = outside;
@@ -152,7 +172,7 @@ void LaneLocator::scan_cell(int cx, int cy, double x, double y, LocatorHit* best
   }
 }
 
-LocatorHit LaneLocator::find(double x, double y, const double* yaw) const {
+LocatorHit LaneLocator::find(double x, double y, const double* yaw, const double* z) const {
   LocatorHit best;
   if (nx_ == 0 || !std::isfinite(x) || !std::isfinite(y)) return best;
   const double gx = (x - x0_) / cell_, gy = (y - y0_) / cell_;
@@ -173,7 +193,7 @@ LocatorHit LaneLocator::find(double x, double y, const double* yaw) const {
       if (db > 0) continue;
       double outside;
       const LocatorHit hit = probe(q, x, y, &outside);
-      if (!hit.inside) continue;
+      if (!hit.inside || level_gap(hit, z) > 0) continue;
       const double centrality = std::abs(hit.offset) / std::max(hit.half_width, 1e-9);
       const double cost = yaw ? std::abs(wrap(*yaw - hit.heading)) + 1e-3 * centrality : centrality;
       if (cost < best_cost) {
@@ -193,7 +213,7 @@ LocatorHit LaneLocator::find(double x, double y, const double* yaw) const {
       if (yy < 0 || yy >= ny_) continue;
       const bool edge_row = yy == py - ring || yy == py + ring;
       for (int xx = px - ring; xx <= px + ring; xx += edge_row ? 1 : 2 * ring) {
-        if (xx >= 0 && xx < nx_) scan_cell(xx, yy, x, y, &best, &best_outside);
+        if (xx >= 0 && xx < nx_) scan_cell(xx, yy, x, y, z, &best, &best_outside);
         if (ring == 0) break;
       }
     }

@@ -17,6 +17,7 @@ struct LocatorHit {
   double offset = 0;         // + left of the driving direction
   double half_width = 0;
   double heading = 0;
+  double z = 0;  // the lane surface's height at the point
   bool inside = false;
 };
 
@@ -24,19 +25,25 @@ class LaneLocator {
  public:
   void build(const std::vector<Lane>& lanes, bool drivable_only);
   // `yaw` may be null: then the lane the point is most central in wins among overlapping lanes.
-  LocatorHit find(double x, double y, const double* yaw) const;
+  // `z` may be null (planar); otherwise, when some lane has height, lanes more than kSameLevelM
+  // above or below z do not contain the point, and off every lane the nearest is nearest in 3D.
+  LocatorHit find(double x, double y, const double* yaw, const double* z = nullptr) const;
 
  private:
   struct Quad {
     double ax, ay, qax, qay;  // first centre sample and the unit forward normal of its cross-line
     double bx, by, qbx, qby;
     double hwa, hwb, ha, hb;  // half widths and headings at the two samples
+    double za, zb, la, lb;    // centre heights and the rise per metre to the left (roll)
     LaneId lane;
     std::uint32_t sample;
   };
   // Where p falls against a quadrilateral; `outside` is 0 inside, else the distance beyond it.
   LocatorHit probe(const Quad& q, double x, double y, double* outside) const;
-  void scan_cell(int cx, int cy, double x, double y, LocatorHit* best, double* best_outside) const;
+  void scan_cell(int cx, int cy, double x, double y, const double* z, LocatorHit* best,
+                 double* best_outside) const;
+  // How far beyond kSameLevelM the lane's surface at the hit lies from z (0 without heights).
+  double level_gap(const LocatorHit& hit, const double* z) const;
 
   std::vector<Quad> quads_;
   std::vector<std::uint32_t>
@@ -44,6 +51,7 @@ class LaneLocator {
   std::vector<std::uint32_t> cell_items_;
   double x0_ = 0, y0_ = 0, cell_ = 2;
   int nx_ = 0, ny_ = 0;
+  bool has_height_ = false;  // some sample is off z = 0: only then does a query's z matter
 };
 
 }  // namespace e2e::map

@@ -8,6 +8,7 @@
 #include "core/map/lane_sampling.hpp"
 #include "core/map/odr_lookup.hpp"
 #include "core/map/road_network_data.hpp"
+#include "core/map/road_profile.hpp"
 
 namespace e2e::map {
 namespace {
@@ -37,8 +38,11 @@ void add_lane_marks(RoadNetwork::Data& d, std::size_t r, std::size_t k, const od
     line.road = static_cast<int>(r);
     line.section = static_cast<int>(k);
     line.odr_lane = lane.id;
-    for (double s : sample_stations(d.ref_lines[r], road, a, std::min(b, sec_end), t_max, breaks))
+    const bool relief = road_has_relief(road);
+    for (double s : sample_stations(d.ref_lines[r], road, a, std::min(b, sec_end), t_max, breaks)) {
       line.points.push_back(offset_point(d.ref_lines[r].at(s), t_at(s)));
+      if (relief) line.z.push_back(road_height(road, s) + t_at(s) * std::sin(road_roll(road, s)));
+    }
     d.marks.push_back(std::move(line));
   }
 }

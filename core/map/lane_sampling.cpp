@@ -5,6 +5,7 @@
 
 #include "core/map/lane_cross_section.hpp"
 #include "core/map/odr_lookup.hpp"
+#include "core/map/road_profile.hpp"
 
 namespace e2e::map {
 
@@ -12,6 +13,12 @@ std::vector<double> sample_stations(const ReferenceLine& ref, const odr::Road& r
                                     double s1, double t_max, std::vector<double> breaks) {
   for (double s : ref.record_starts()) breaks.push_back(s);
   for (const odr::LaneOffset& o : road.lane_offsets) breaks.push_back(o.s);
+  // Height records break the sampling only where they shape the road (zero records change
+  // nothing, and flat towns keep their stations).
+  if (road_has_relief(road)) {
+    for (const odr::ProfileRecord& r : road.elevation) breaks.push_back(r.s);
+    for (const odr::ProfileRecord& r : road.superelevation) breaks.push_back(r.s);
+  }
   breaks.push_back(s0);
   breaks.push_back(s1);
   std::erase_if(breaks, [&](double s) { return s < s0 || s > s1; });

@@ -21,23 +21,49 @@ enum class GeometryKind { kLine, kArc, kSpiral, kPoly3, kParamPoly3 };
 struct Geometry {
   double s = 0, x = 0, y = 0, hdg = 0, length = 0;
   GeometryKind kind = GeometryKind::kLine;
-  double curvature = 0;                  // arc
-  double curv_start = 0, curv_end = 0;   // spiral
-  Poly3 poly3;                           // poly3: v(u) in the local frame
-  Poly3 u, v;                            // paramPoly3: u(p), v(p)
-  bool p_range_normalized = true;        // paramPoly3: p in [0,1] (else p in [0,length])
-  int source_line = 0;                   // line in the file it came from (0: not from a file)
+  double curvature = 0;                 // arc
+  double curv_start = 0, curv_end = 0;  // spiral
+  Poly3 poly3;                          // poly3: v(u) in the local frame
+  Poly3 u, v;                           // paramPoly3: u(p), v(p)
+  bool p_range_normalized = true;       // paramPoly3: p in [0,1] (else p in [0,length])
+  int source_line = 0;                  // line in the file it came from (0: not from a file)
 };
 
 enum class LaneType {
-  kNone, kDriving, kSidewalk, kShoulder, kParking, kBorder, kBiking, kRestricted, kMedian,
-  kStop, kCurb, kEntry, kExit, kOnRamp, kOffRamp, kConnectingRamp, kBidirectional, kSpecial,
+  kNone,
+  kDriving,
+  kSidewalk,
+  kShoulder,
+  kParking,
+  kBorder,
+  kBiking,
+  kRestricted,
+  kMedian,
+  kStop,
+  kCurb,
+  kEntry,
+  kExit,
+  kOnRamp,
+  kOffRamp,
+  kConnectingRamp,
+  kBidirectional,
+  kSpecial,
   kOther
 };
 
 enum class MarkType {
-  kNone, kSolid, kBroken, kSolidSolid, kSolidBroken, kBrokenSolid, kBrokenBroken, kBottsDots,
-  kGrass, kCurb, kCustom, kEdge
+  kNone,
+  kSolid,
+  kBroken,
+  kSolidSolid,
+  kSolidBroken,
+  kBrokenSolid,
+  kBrokenBroken,
+  kBottsDots,
+  kGrass,
+  kCurb,
+  kCustom,
+  kEdge
 };
 
 enum class MarkColor { kStandard, kWhite, kYellow, kBlue, kGreen, kRed, kOrange, kOther };
@@ -68,15 +94,24 @@ struct Lane {
 struct LaneSection {
   double s = 0;
   bool single_side = false;
-  std::vector<Lane> left;    // ids 1, 2, ... (ordered outward)
-  Lane center;               // id 0, carries the centre mark
-  std::vector<Lane> right;   // ids -1, -2, ... (ordered outward)
+  std::vector<Lane> left;   // ids 1, 2, ... (ordered outward)
+  Lane center;              // id 0, carries the centre mark
+  std::vector<Lane> right;  // ids -1, -2, ... (ordered outward)
   int source_line = 0;
 };
 
 struct LaneOffset {
   double s = 0;
   Poly3 poly;
+};
+
+// <elevationProfile><elevation>: the reference line's height; <lateralProfile><superelevation>:
+// the roll of the road about its reference line (radians, + falling to the right). Both hold from
+// their s to the next record's.
+struct ProfileRecord {
+  double s = 0;
+  Poly3 poly;
+  int source_line = 0;
 };
 
 enum class ElementType { kRoad, kJunction };
@@ -92,9 +127,9 @@ struct Link {
 
 struct RoadType {
   double s = 0;
-  std::string type;            // "town", "rural", "motorway", ...
+  std::string type;  // "town", "rural", "motorway", ...
   bool has_speed = false;
-  double max_speed_mps = 0;    // converted from the file's unit
+  double max_speed_mps = 0;  // converted from the file's unit
 };
 
 struct LaneValidity {
@@ -104,8 +139,8 @@ struct LaneValidity {
 struct Signal {
   std::string id, name, type, subtype, country, unit, text;
   double s = 0, t = 0, z_offset = 0, h_offset = 0, height = 0, width = 0;
-  double value = 0;      // e.g. the speed of a speed-limit sign, in `unit`
-  bool dynamic = false;  // traffic lights are dynamic
+  double value = 0;        // e.g. the speed of a speed-limit sign, in `unit`
+  bool dynamic = false;    // traffic lights are dynamic
   char orientation = '+';  // '+': valid in the road's s direction, '-': against, 'n': both
   std::vector<LaneValidity> validity;
   int source_line = 0;
@@ -135,6 +170,7 @@ struct Road {
   std::vector<RoadType> types;
   std::vector<Geometry> plan_view;
   std::vector<LaneOffset> lane_offsets;
+  std::vector<ProfileRecord> elevation, superelevation;
   std::vector<LaneSection> sections;
   std::vector<Signal> signals;
   std::vector<SignalReference> signal_references;

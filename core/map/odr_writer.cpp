@@ -305,6 +305,18 @@ void write_object(xml_node objects, const odr::Object& obj) {
   set(n, "hdg", obj.hdg);
 }
 
+// Only a road that has the records gets the element, so a flat town exports as before.
+void write_profile(xml_node road, const char* profile, const char* element,
+                   const std::vector<odr::ProfileRecord>& records) {
+  if (records.empty()) return;
+  xml_node p = road.append_child(profile);
+  for (const odr::ProfileRecord& r : records) {
+    xml_node e = p.append_child(element);
+    set(e, "s", r.s);
+    set_poly(e, r.poly);
+  }
+}
+
 void write_road(xml_node root, const odr::Road& road) {
   xml_node n = root.append_child("road");
   set(n, "name", road.name);
@@ -328,6 +340,8 @@ void write_road(xml_node root, const odr::Road& road) {
   }
   xml_node plan_view = n.append_child("planView");
   for (const odr::Geometry& g : road.plan_view) write_geometry(plan_view, g);
+  write_profile(n, "elevationProfile", "elevation", road.elevation);
+  write_profile(n, "lateralProfile", "superelevation", road.superelevation);
   xml_node lanes = n.append_child("lanes");
   for (const odr::LaneOffset& o : road.lane_offsets) {
     xml_node offset = lanes.append_child("laneOffset");

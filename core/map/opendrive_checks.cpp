@@ -193,6 +193,26 @@ class Checker {
     }
   }
 
+  // Height and roll records: in s order, within the road, and of a size a road can have (the
+  // parser has already refused non-finite numbers).
+  void check_profile(const odr::Road& road, const std::vector<odr::ProfileRecord>& records,
+                     const char* element, double max_start_value) const {
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      const odr::ProfileRecord& r = records[i];
+      const int line = r.source_line ? r.source_line : road.source_line;
+      const std::string where = std::string("<") + element + "> of road " + q(road.id);
+      if (r.s < 0 || r.s > road.length + 1e-6)
+        bad(line, where + ": attribute 's' = " + num(r.s) + " lies outside the road [0, " +
+                      num(road.length) + "]");
+      if (i > 0 && r.s < records[i - 1].s)
+        bad(line,
+            where + ": attribute 's' decreases: " + num(r.s) + " after " + num(records[i - 1].s));
+      if (std::abs(r.poly.a) > max_start_value)
+        bad(line,
+            where + ": attribute 'a' = " + num(r.poly.a) + " is beyond " + num(max_start_value));
+    }
+  }
+
   // Returns the lane-metres the road contributes.
   double check_road(const odr::Road& road) {
     const int line = road.source_line;
@@ -211,6 +231,8 @@ class Checker {
       if (road.lane_offsets[i].s < road.lane_offsets[i - 1].s)
         bad(line, "<laneOffset> of road " + q(road.id) +
                       ": attribute 's' decreases: " + num(road.lane_offsets[i].s));
+    check_profile(road, road.elevation, "elevation", kMaxElevationM);
+    check_profile(road, road.superelevation, "superelevation", kMaxSuperelevationRad);
     for (std::size_t i = 1; i < road.types.size(); ++i)
       if (road.types[i].s < road.types[i - 1].s)
         bad(line,

@@ -140,6 +140,23 @@ class Loader {
     return {f_.number(n, a), f_.number(n, b), f_.number(n, c), f_.number(n, d)};
   }
 
+  odr::ProfileRecord read_profile(const xml_node& n) const {
+    return {f_.number(n, "s"), read_poly(n, "a", "b", "c", "d"), f_.line_of(n)};
+  }
+
+  // A bad number in a height record says which road it belongs to: profiles carry no ids.
+  void read_profiles(const xml_node& n, odr::Road& road) const {
+    try {
+      if (xml_node profile = n.child("elevationProfile"))
+        for (xml_node e : profile.children("elevation")) road.elevation.push_back(read_profile(e));
+      if (xml_node profile = n.child("lateralProfile"))
+        for (xml_node e : profile.children("superelevation"))
+          road.superelevation.push_back(read_profile(e));
+    } catch (const Error& e) {
+      fail(e.code(), std::string(e.what()) + " (in road \"" + road.id.substr(0, 40) + "\")");
+    }
+  }
+
   odr::ContactPoint read_contact(const xml_node& n) const {
     std::string s = f_.text(n, "contactPoint");
     if (s == "start") return odr::ContactPoint::kStart;
@@ -373,6 +390,7 @@ class Loader {
     }
     if (xml_node plan = n.child("planView"))
       for (xml_node g : plan.children("geometry")) road.plan_view.push_back(read_geometry(g));
+    read_profiles(n, road);
     if (xml_node lanes = n.child("lanes")) {
       for (xml_node o : lanes.children("laneOffset"))
         road.lane_offsets.push_back({f_.number(o, "s"), read_poly(o, "a", "b", "c", "d")});

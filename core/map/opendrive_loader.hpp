@@ -22,9 +22,11 @@ namespace e2e::map {
 // sampling take unbounded time or memory. Real towns are far inside them.
 inline constexpr double kMaxRoadLengthM = 1e5;
 inline constexpr double kMaxCoordinateM = 1e7;
-inline constexpr double kMaxCurvature = 10;          // 1/m, for arcs and spirals
-inline constexpr double kMaxTotalLaneLengthM = 5e5;  // sum over lanes of their section's length
-inline constexpr double kMaxTotalRoadLengthM = 2e5;  // sum of the roads' lengths
+inline constexpr double kMaxCurvature = 10;           // 1/m, for arcs and spirals
+inline constexpr double kMaxTotalLaneLengthM = 5e5;   // sum over lanes of their section's length
+inline constexpr double kMaxTotalRoadLengthM = 2e5;   // sum of the roads' lengths
+inline constexpr double kMaxElevationM = 1e4;         // an <elevation>'s height at its start
+inline constexpr double kMaxSuperelevationRad = 1.5;  // a <superelevation>'s roll at its start
 
 struct LoadOptions {
   // Refuse the tolerated faults (Error(kFormat), as for any other fault) instead of repairing them.

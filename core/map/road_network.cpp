@@ -11,6 +11,7 @@
 #include "core/map/odr_lookup.hpp"
 #include "core/map/opendrive_loader.hpp"
 #include "core/map/road_network_data.hpp"
+#include "core/map/road_profile.hpp"
 
 namespace e2e::map {
 namespace {
@@ -34,6 +35,10 @@ LanePoint lerp(const LanePoint& a, const LanePoint& b, double u) {
   p.right = lerp(a.right, b.right, u);
   p.heading = wrap(a.heading + u * wrap(b.heading - a.heading));
   p.width = lerp(a.width, b.width, u);
+  p.z = lerp(a.z, b.z, u);
+  p.z_left = lerp(a.z_left, b.z_left, u);
+  p.z_right = lerp(a.z_right, b.z_right, u);
+  p.grade = lerp(a.grade, b.grade, u);
   return p;
 }
 
@@ -84,6 +89,7 @@ RoadNetwork::RoadNetwork(odr::Document doc, const std::string& source_name,
     d->road_by_id.emplace(d->doc.roads[i].id, static_cast<int>(i));
   for (std::size_t i = 0; i < d->doc.junctions.size(); ++i)
     d->junction_by_id.emplace(d->doc.junctions[i].id, static_cast<int>(i));
+  for (const odr::Road& road : d->doc.roads) d->has_relief = d->has_relief || road_has_relief(road);
   build_lanes(*d);
   link_lanes(*d);
   build_junctions(*d);
@@ -212,6 +218,7 @@ Location to_location(const RoadNetwork::Data& d, const LocatorHit& hit, const do
   loc.heading_error = yaw ? wrap(*yaw - hit.heading) : 0.0;
   loc.width = 2 * hit.half_width;
   loc.on_lane = hit.inside;
+  loc.z = hit.z;
   loc.in_junction = lane.junction >= 0;
   loc.junction = lane.junction;
   const std::vector<SpeedZone>& zones = lane.speed;
@@ -235,6 +242,22 @@ Location RoadNetwork::locate(double x, double y, LaneSet set) const {
   const LaneLocator& index =
       set == LaneSet::kDrivable ? data_->drivable_locator : data_->all_locator;
   return to_location(*data_, index.find(x, y, nullptr), nullptr);
+}
+
+Location RoadNetwork::locate_3d(double x, double y, double z, double yaw, LaneSet set) const {
+  const LaneLocator& index =
+      set == LaneSet::kDrivable ? data_->drivable_locator : data_->all_locator;
+  return to_location(*data_, index.find(x, y, &yaw, &z), &yaw);
+}
+
+Location RoadNetwork::locate_3d(double x, double y, double z, LaneSet set) const {
+  const LaneLocator& index =
+      set == LaneSet::kDrivable ? data_->drivable_locator : data_->all_locator;
+  return to_location(*data_, index.find(x, y, nullptr, &z), nullptr);
+}
+
+bool RoadNetwork::has_relief() const {
+  return data_->has_relief;
 }
 
 int RoadNetwork::junction_at(double x, double y) const {

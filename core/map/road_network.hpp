@@ -51,6 +51,9 @@ inline constexpr LaneId kNoLane = -1;
 inline constexpr double kDefaultSpeedLimitKmh = 30.0;
 // Off every lane, locate() reports the nearest lane whose border is within this distance.
 inline constexpr double kLocateRadiusM = 10.0;
+// locate_3d counts a lane as the query's level when its surface is at most this far above or
+// below the query's z (a car's ground point is on its surface; decks are metres apart).
+inline constexpr double kSameLevelM = 2.0;
 
 struct Point2 {
   double x = 0, y = 0;
@@ -68,6 +71,9 @@ struct LanePoint {
   Point2 center, left, right;
   double heading = 0;  // of the driving direction at the centre
   double width = 0;
+  // Heights of the surface at the centre and the two borders, and the grade of the driving
+  // direction (dz per metre, + uphill); all 0 on a flat network.
+  double z = 0, z_left = 0, z_right = 0, grade = 0;
 };
 
 // Where a speed limit starts along a lane; it holds until the next zone or the lane's exit.
@@ -101,6 +107,7 @@ struct Lane {
 // A lane mark as a polyline along the outer border of a lane (odr_lane 0: the centre line).
 struct MarkLine {
   std::vector<Point2> points;
+  std::vector<double> z;  // height of each point; empty on a road without relief (all 0)
   odr::MarkType type = odr::MarkType::kNone;
   odr::MarkColor color = odr::MarkColor::kStandard;
   double width = 0;
@@ -166,6 +173,7 @@ struct Location {
   double heading_error = 0;  // yaw minus lane heading, in [-pi, pi]; 0 when no yaw given
   double width = 0;          // of the lane there
   bool on_lane = false;      // inside the lane's borders (else the nearest lane)
+  double z = 0;              // the lane surface's height there (0 on a flat network)
   bool in_junction = false;
   int junction = -1;
   double speed_limit_kmh = 0;
@@ -236,6 +244,16 @@ class RoadNetwork {
   // (junctions) are told apart by heading: the lane whose heading is closest to yaw wins.
   Location locate(double x, double y, double yaw, LaneSet set = LaneSet::kDrivable) const;
   Location locate(double x, double y, LaneSet set = LaneSet::kDrivable) const;
+  // In 3D: where lanes overlap in x, y at different heights (a bridge over a road), only lanes
+  // within kSameLevelM of z count as containing the point, and the nearest lane off every lane
+  // is nearest in 3D. On a flat network it answers as locate(x, y, yaw, set).
+  Location locate_3d(double x, double y, double z, double yaw,
+                     LaneSet set = LaneSet::kDrivable) const;
+  // Without a yaw: among the lanes at the query's level, the one the point is most central in.
+  Location locate_3d(double x, double y, double z, LaneSet set) const;
+  // True when some road has a non-zero <elevation> or <superelevation>: only such a network
+  // takes the 3D paths of the world (road surface mesh, heights of vehicles).
+  bool has_relief() const;
   // The junction whose outline contains the point, -1 if none.
   int junction_at(double x, double y) const;
 

@@ -41,6 +41,7 @@ struct RoadNetwork::Data {
   std::vector<SpeedSign> speed_signs;
   std::vector<TrafficLight> lights;
   std::vector<JunctionInfo> junctions;
+  bool has_relief = false;  // some road has non-zero elevation or superelevation
   NetworkStats stats;
   Connectivity connectivity;
 };

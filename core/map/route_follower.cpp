@@ -25,9 +25,10 @@ RouteFollower::RouteFollower(Route route, FollowerParams params)
   set_command();
 }
 
-bool RouteFollower::turned_wrong(const Maneuver& m, double x, double y, double yaw) const {
+bool RouteFollower::turned_wrong(const Maneuver& m, double x, double y, double yaw,
+                                 const double* z) const {
   const RoadNetwork& network = route_.network();
-  const Location loc = network.locate(x, y, yaw);
+  const Location loc = z ? network.locate_3d(x, y, *z, yaw) : network.locate(x, y, yaw);
   if (loc.lane == kNoLane || !loc.on_lane || loc.in_junction) return false;
   if (std::abs(loc.heading_error) > kExitHeadingTolerance || loc.lane == m.exit_lane) return false;
   const auto& outgoing = network.junctions()[static_cast<std::size_t>(m.junction)].outgoing;
@@ -35,6 +36,14 @@ bool RouteFollower::turned_wrong(const Maneuver& m, double x, double y, double y
 }
 
 const RouteState& RouteFollower::update(double x, double y, double yaw) {
+  return update(x, y, yaw, nullptr);
+}
+
+const RouteState& RouteFollower::update(double x, double y, double yaw, double z) {
+  return update(x, y, yaw, &z);
+}
+
+const RouteState& RouteFollower::update(double x, double y, double yaw, const double* z) {
   if (state_.off_route || state_.completed) return state_;
   const double length = route_.length();
   const RouteProjection p =
@@ -46,7 +55,7 @@ const RouteState& RouteFollower::update(double x, double y, double yaw) {
   for (const Maneuver& m : route_.maneuvers()) {
     if (m.entry_m > state_.progress_m) break;
     if (state_.progress_m <= m.exit_m + kExitCheckM && m.exit_lane != kNoLane &&
-        turned_wrong(m, x, y, yaw)) {
+        turned_wrong(m, x, y, yaw, z)) {
       state_.wrong_turn = true;
     }
   }

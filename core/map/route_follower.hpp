@@ -41,12 +41,16 @@ class RouteFollower {
   // Feeds the vehicle's pose (yaw in radians). Progress never goes back; wrong_turn, off_route
   // and completed stay set once set, and then the state no longer changes.
   const RouteState& update(double x, double y, double yaw);
+  // The same with the height of the vehicle's ground point, so that on a bridge the lanes below
+  // do not count as the vehicle's (RoadNetwork::locate_3d).
+  const RouteState& update(double x, double y, double yaw, double z);
   const RouteState& state() const { return state_; }
   const Route& route() const { return route_; }
   const FollowerParams& params() const { return params_; }
 
  private:
-  bool turned_wrong(const Maneuver& m, double x, double y, double yaw) const;
+  const RouteState& update(double x, double y, double yaw, const double* z);
+  bool turned_wrong(const Maneuver& m, double x, double y, double yaw, const double* z) const;
   void set_command();
 
   Route route_;

@@ -136,6 +136,40 @@ void add_mark(const map::MarkLine& mark, MeshData& m) {
   }
 }
 
+// Raises the paint made for a mark on a road with relief: each vertex takes the height of the
+// nearest point of the mark's own polyline. Vertices come in order along the line, so the search
+// starts where the last one ended and widens only when the neighbourhood holds nothing close.
+void lift_to_mark(const map::MarkLine& mark, std::size_t first_vertex, MeshData& m) {
+  const std::vector<map::Point2>& p = mark.points;
+  const std::size_t segments = p.size() - 1;
+  std::size_t cursor = 0;
+  const auto nearest = [&](double x, double y, std::size_t from, std::size_t to, double* z) {
+    double best = 1e300;
+    for (std::size_t i = from; i < to; ++i) {
+      const double dx = p[i + 1].x - p[i].x, dy = p[i + 1].y - p[i].y;
+      const double len2 = dx * dx + dy * dy;
+      const double u =
+          len2 > 0 ? std::clamp(((x - p[i].x) * dx + (y - p[i].y) * dy) / len2, 0.0, 1.0) : 0.0;
+      const double d = std::hypot(x - p[i].x - u * dx, y - p[i].y - u * dy);
+      if (d < best) {
+        best = d;
+        cursor = i;
+        *z = mark.z[i] + u * (mark.z[i + 1] - mark.z[i]);
+      }
+    }
+    return best;
+  };
+  for (std::size_t v = first_vertex; v < m.vertices.size(); ++v) {
+    const double x = static_cast<double>(m.vertices[v].position[0]);
+    const double y = static_cast<double>(m.vertices[v].position[1]);
+    double z = 0;
+    const std::size_t from = cursor > 8 ? cursor - 8 : 0;
+    if (nearest(x, y, from, std::min(segments, cursor + 9), &z) > 1.0)
+      nearest(x, y, 0, segments, &z);
+    m.vertices[v].position[2] += static_cast<float>(z);
+  }
+}
+
 void add_stop_line(const map::StopLine& line, MeshData& m) {
   const double bx = -std::cos(line.heading) * kStopLineDepthM;
   const double by = -std::sin(line.heading) * kStopLineDepthM;
@@ -154,6 +188,7 @@ void add_lane_marks(const map::RoadNetwork& network, TiledMeshBuilder& out) {
   for (const map::MarkLine& mark : network.marks()) {
     MeshData m;
     add_mark(mark, m);
+    if (mark.z.size() == mark.points.size() && mark.points.size() >= 2) lift_to_mark(mark, 0, m);
     out.add(m, Layer::kPaint);
   }
   for (const map::TrafficLight& light : network.traffic_lights()) {

@@ -37,23 +37,57 @@ void wall(MeshData& m, const map::Point2& a, const map::Point2& b, float z0, flo
   add_quad(m, at(a, z0), at(b, z0), at(b, z1), at(a, z1), rgb, surface);
 }
 
-void add_lane_surface(const map::Lane& lane, const world::Extrusion& e, TiledMeshBuilder& out) {
-  const std::vector<std::size_t> keep = simplify_lane(lane.samples, kEdgeToleranceM, kMaxSegmentM);
+// On a road with relief every sample is kept: the simplification is planar and would cut the
+// road's vertical curves into chords.
+std::vector<std::size_t> kept_samples(const map::Lane& lane, bool relief) {
+  if (!relief) return simplify_lane(lane.samples, kEdgeToleranceM, kMaxSegmentM);
+  std::vector<std::size_t> all(lane.samples.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return all;
+}
+
+// The slab under a raised road: its two side faces and its underside, so that from the road
+// below the deck hides the sky and the road above it.
+void add_deck(const map::Lane& lane, const std::vector<std::size_t>& keep, TiledMeshBuilder& out) {
+  const Rgb8 rgb{150, 148, 142};
+  const auto top = [](const map::Point2& p, double z) { return at(p, static_cast<float>(z)); };
+  const auto bottom = [](const map::Point2& p, double z) {
+    return at(p, static_cast<float>(z - world::kDeckThicknessM));
+  };
+  MeshData m;
+  for (std::size_t i = 1; i < keep.size(); ++i) {
+    const map::LanePoint& a = lane.samples[keep[i - 1]];
+    const map::LanePoint& b = lane.samples[keep[i]];
+    if (std::max({a.z_left, a.z_right, b.z_left, b.z_right}) < world::kDeckMinHeightM) continue;
+    add_quad(m, top(a.right, a.z_right), bottom(a.right, a.z_right), bottom(b.right, b.z_right),
+             top(b.right, b.z_right), rgb, Surface::kMatte);
+    add_quad(m, top(b.left, b.z_left), bottom(b.left, b.z_left), bottom(a.left, a.z_left),
+             top(a.left, a.z_left), rgb, Surface::kMatte);
+    add_quad(m, bottom(a.left, a.z_left), bottom(b.left, b.z_left), bottom(b.right, b.z_right),
+             bottom(a.right, a.z_right), rgb, Surface::kMatte);
+  }
+  out.add(m, Layer::kThinCaster);
+}
+
+void add_lane_surface(const map::Lane& lane, const world::Extrusion& e, bool relief,
+                      TiledMeshBuilder& out) {
+  const std::vector<std::size_t> keep = kept_samples(lane, relief);
   const bool sidewalk = e.kind == world::SceneKind::kSidewalk;
   const float z = static_cast<float>(e.base_z + e.height);
   const Rgb8 rgb = to_rgb8(e.color);
   const Surface surface = sidewalk ? Surface::kSidewalk : Surface::kRoad;
   MeshData m;
   // uv: world x, y, so the slab pattern of sidewalks does not depend on how the lane was cut.
-  const auto vertex = [&](const map::Point2& p) {
-    return m.add(make_vertex(at(p, z), {0, 0, 1}, rgb, surface,
+  const auto vertex = [&](const map::Point2& p, double rise) {
+    const float zr = relief ? z + static_cast<float>(rise) : z;
+    return m.add(make_vertex(at(p, zr), {0, 0, 1}, rgb, surface,
                              {static_cast<float>(p.x), static_cast<float>(p.y)}));
   };
-  std::uint32_t prev_l = vertex(lane.samples[keep[0]].left);
-  std::uint32_t prev_r = vertex(lane.samples[keep[0]].right);
+  std::uint32_t prev_l = vertex(lane.samples[keep[0]].left, lane.samples[keep[0]].z_left);
+  std::uint32_t prev_r = vertex(lane.samples[keep[0]].right, lane.samples[keep[0]].z_right);
   for (std::size_t i = 1; i < keep.size(); ++i) {
-    const std::uint32_t l = vertex(lane.samples[keep[i]].left);
-    const std::uint32_t r = vertex(lane.samples[keep[i]].right);
+    const std::uint32_t l = vertex(lane.samples[keep[i]].left, lane.samples[keep[i]].z_left);
+    const std::uint32_t r = vertex(lane.samples[keep[i]].right, lane.samples[keep[i]].z_right);
     // Seen in the driving direction the right border is on the right: r_prev, r, l is CCW.
     m.triangle(prev_r, r, l);
     m.triangle(prev_r, l, prev_l);
@@ -61,7 +95,8 @@ void add_lane_surface(const map::Lane& lane, const world::Extrusion& e, TiledMes
     prev_r = r;
   }
   out.add(m, sidewalk ? Layer::kSidewalk : Layer::kRoad);
-  if (sidewalk && e.height > 0) {
+  if (relief && !sidewalk) add_deck(lane, keep, out);
+  if (sidewalk && e.height > 0 && !relief) {
     // The curb on the road side (left border) and the ends. The outer edge faces away from every
     // street, so it is left out. A curb is a thin solid: a few centimetres of shadow, under a
     // pixel high from afar.
@@ -133,16 +168,17 @@ void add_surfaces(const map::RoadNetwork& network, const world::StaticScene& sce
                               e.kind == world::SceneKind::kJunction ||
                               e.kind == world::SceneKind::kSidewalk;
     if (!lane_surface || e.lane == map::kNoLane) continue;
-    if (e.kind == world::SceneKind::kJunction) {
+    // With relief the junction's lanes are drawn each at its height, not as one flat outline.
+    if (e.kind == world::SceneKind::kJunction && !network.has_relief()) {
       if (e.junction >= 0 && static_cast<std::size_t>(e.junction) < junction_color.size()) {
         junction_color[static_cast<std::size_t>(e.junction)] = to_rgb8(e.color);
       }
       continue;
     }
     const map::Lane& lane = network.lane(e.lane);
-    if (lane.samples.size() >= 2) add_lane_surface(lane, e, out);
+    if (lane.samples.size() >= 2) add_lane_surface(lane, e, network.has_relief(), out);
   }
-  for (std::size_t j = 0; j < network.junctions().size(); ++j) {
+  for (std::size_t j = 0; j < network.junctions().size() && !network.has_relief(); ++j) {
     add_junction_surface(network.junctions()[j], junction_color[j], out);
   }
 }

@@ -7,7 +7,7 @@
 namespace e2e::world {
 
 enum CollisionGroup : int {
-  kGroupGround = 1 << 0,   // the ground plane and the sidewalk surfaces: what wheels stand on
+  kGroupGround = 1 << 0,   // the ground plane, sidewalks and raised roads: what wheels stand on
   kGroupStatic = 1 << 1,   // buildings, poles, posts, sign plates, light housings
   kGroupEgo = 1 << 2,      // the ego's chassis
   kGroupTraffic = 1 << 3,  // the traffic vehicles (kinematic)
@@ -23,6 +23,7 @@ enum class BodyKind : int {
   kCylinder = 5,   // index into StaticScene::cylinders
   kEgo = 6,
   kTraffic = 7,
+  kRoadSurface = 8,  // the lane surfaces of a network with relief (a triangle mesh)
 };
 
 }  // namespace e2e::world

@@ -51,7 +51,7 @@ class GroundRaycaster : public btVehicleRaycaster {
 }  // namespace
 
 EgoVehicle::EgoVehicle(btDiscreteDynamicsWorld& world, const VehicleParams& params, double x,
-                       double y, double yaw, double ground_z)
+                       double y, double yaw, double ground_z, double pitch)
     : params_(params), world_(world) {
   const VehicleDimensions& dim = params_.dimensions;
   const double body_h = dim.height - params_.ground_clearance_m;
@@ -70,6 +70,13 @@ EgoVehicle::EgoVehicle(btDiscreteDynamicsWorld& world, const VehicleParams& para
   start.setIdentity();
   start.setOrigin(btVector3(f(x), f(y), f(ground_z + params_.cg_height_m)));
   start.setRotation(btQuaternion(btVector3(0, 0, 1), f(yaw - 0.5 * std::numbers::pi)));
+  if (pitch != 0) {
+    // On a slope: the chassis tilts about its right axis (x) and its centre of mass stands
+    // cg_height along the tilted up axis from the ground point.
+    start.setRotation(start.getRotation() * btQuaternion(btVector3(1, 0, 0), f(pitch)));
+    start.setOrigin(btVector3(f(x), f(y), f(ground_z)) +
+                    start.getBasis() * btVector3(0, 0, f(params_.cg_height_m)));
+  }
   btRigidBody::btRigidBodyConstructionInfo info(f(params_.mass_kg), nullptr, shape_.get(), inertia);
   info.m_startWorldTransform = start;
   info.m_friction = 0.5f;

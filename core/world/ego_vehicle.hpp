@@ -25,9 +25,10 @@ namespace e2e::world {
 
 class EgoVehicle {
  public:
-  // Places the car at rest with its suspension at static equilibrium on a surface at `ground_z`.
+  // Places the car at rest with its suspension at static equilibrium on a surface at `ground_z`
+  // that rises by `pitch` (rad, + nose up) along the car's heading.
   EgoVehicle(btDiscreteDynamicsWorld& world, const VehicleParams& params, double x, double y,
-             double yaw, double ground_z);
+             double yaw, double ground_z, double pitch = 0);
   ~EgoVehicle();
   EgoVehicle(const EgoVehicle&) = delete;
   EgoVehicle& operator=(const EgoVehicle&) = delete;

@@ -40,7 +40,7 @@ RoadLines::RoadLines(const map::RoadNetwork& network) {
     // Inside junctions every path crosses other paths' lines; only lines of ordinary roads count.
     const bool junction_road = roads[static_cast<std::size_t>(marks_in[i].road)].junction != "-1";
     if (painted(marks_in[i].type) && !junction_road) {
-      marks.add(marks_in[i].points, static_cast<int>(i));
+      marks.add(marks_in[i].points, static_cast<int>(i), &marks_in[i].z);
     }
   }
   marks.build();
@@ -109,7 +109,8 @@ void InfractionMonitor::emit(InfractionEvent e) {
 }
 
 void InfractionMonitor::touch_lines(const EgoSample& ego, bool prime) {
-  lines_.marks.touching(ego.footprint, touching_);
+  const double* level = ego.has_relief ? &ego.z : nullptr;
+  lines_.marks.touching(ego.footprint, touching_, level);
   if (!touching_.empty()) {
     if (!prime && ego.time_s - mark_touch_ > kRetouchGapS) {
       const map::MarkLine& mark = network_.marks()[static_cast<std::size_t>(touching_.front())];

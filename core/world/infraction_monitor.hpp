@@ -38,6 +38,8 @@ struct EgoSample {
   double time_s = 0;
   std::uint64_t step = 0;
   double x = 0, y = 0, yaw = 0, speed_kmh = 0;
+  double z = 0;                   // of the ground point under the centre
+  bool has_relief = false;        // the network has height: lines are matched by level
   double prev_x = 0, prev_y = 0;  // centre one step ago
   double footprint[4][2] = {};
   map::Location location;  // of the centre among drivable lanes, with yaw

@@ -33,9 +33,12 @@ bool inside_quad(const double (&q)[4][2], double x, double y) {
 
 }  // namespace
 
-void PolylineIndex::add(const std::vector<map::Point2>& points, int id) {
+void PolylineIndex::add(const std::vector<map::Point2>& points, int id,
+                        const std::vector<double>* z) {
+  const bool heights = z != nullptr && z->size() == points.size();
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    segments_.push_back({points[i].x, points[i].y, points[i + 1].x, points[i + 1].y, id});
+    const double mid = heights ? 0.5 * ((*z)[i] + (*z)[i + 1]) : 0.0;
+    segments_.push_back({points[i].x, points[i].y, points[i + 1].x, points[i + 1].y, id, mid});
   }
 }
 
@@ -72,7 +75,8 @@ void PolylineIndex::build(double cell_m) {
   }
 }
 
-void PolylineIndex::touching(const double (&quad)[4][2], std::vector<int>& out) const {
+void PolylineIndex::touching(const double (&quad)[4][2], std::vector<int>& out,
+                             const double* z) const {
   out.clear();
   if (nx_ == 0) return;
   double qx0 = 1e300, qy0 = 1e300, qx1 = -1e300, qy1 = -1e300;
@@ -92,6 +96,7 @@ void PolylineIndex::touching(const double (&quad)[4][2], std::vector<int>& out) 
       for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
         const Segment& s = segments_[cell_items_[k]];
         if (std::find(out.begin(), out.end(), s.id) != out.end()) continue;
+        if (z != nullptr && std::abs(*z - s.z) > map::kSameLevelM) continue;
         bool hit = inside_quad(quad, s.ax, s.ay) || inside_quad(quad, s.bx, s.by);
         for (int e = 0; e < 4 && !hit; ++e) {
           const int f = (e + 1) % 4;

@@ -13,7 +13,7 @@ double cross(const map::Point2& o, const map::Point2& a, const map::Point2& b) {
 }
 
 // Outline: the right border entry to exit, then the left border back (counter-clockwise).
-Extrusion lane_strip(const map::Lane& lane) {
+Extrusion lane_strip(const map::Lane& lane, bool relief) {
   Extrusion e;
   const std::size_t n = lane.samples.size();
   e.outline.reserve(2 * n);
@@ -29,6 +29,11 @@ Extrusion lane_strip(const map::Lane& lane) {
       if (cross(e.outline[t[0]], e.outline[t[1]], e.outline[t[2]]) > 1e-6) e.triangles.push_back(t);
     }
   }
+  if (relief) {
+    e.outline_z.reserve(2 * n);
+    for (std::size_t i = 0; i < n; ++i) e.outline_z.push_back(lane.samples[i].z_right);
+    for (std::size_t i = n; i-- > 0;) e.outline_z.push_back(lane.samples[i].z_left);
+  }
   e.lane = lane.id;
   e.junction = lane.junction;
   return e;
@@ -39,7 +44,7 @@ Extrusion lane_strip(const map::Lane& lane) {
 void add_lane_surfaces(const map::RoadNetwork& network, StaticScene& scene) {
   for (const map::Lane& lane : network.lanes()) {
     if (lane.samples.size() < 2) continue;
-    Extrusion e = lane_strip(lane);
+    Extrusion e = lane_strip(lane, network.has_relief());
     if (e.triangles.empty()) continue;
     if (lane.type == map::odr::LaneType::kSidewalk) {
       e.kind = SceneKind::kSidewalk;

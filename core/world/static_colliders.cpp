@@ -12,22 +12,26 @@ btVector3 v3(double x, double y, double z) {
   return btVector3(static_cast<btScalar>(x), static_cast<btScalar>(y), static_cast<btScalar>(z));
 }
 
-// Top face and every wall of an extrusion, in world coordinates.
-void add_to_mesh(const Extrusion& e, btTriangleMesh& mesh) {
+// Top face and every wall of an extrusion, in world coordinates; `walls` false: the top only.
+void add_to_mesh(const Extrusion& e, btTriangleMesh& mesh, bool walls = true) {
+  const auto rise = [&e](std::size_t i) { return e.outline_z.empty() ? 0.0 : e.outline_z[i]; };
   const double z0 = e.base_z, z1 = e.base_z + e.height;
   for (const auto& t : e.triangles) {
     const auto& a = e.outline[t[0]];
     const auto& b = e.outline[t[1]];
     const auto& c = e.outline[t[2]];
-    mesh.addTriangle(v3(a.x, a.y, z1), v3(b.x, b.y, z1), v3(c.x, c.y, z1));
+    mesh.addTriangle(v3(a.x, a.y, z1 + rise(t[0])), v3(b.x, b.y, z1 + rise(t[1])),
+                     v3(c.x, c.y, z1 + rise(t[2])));
   }
   const std::size_t n = e.outline.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && walls; ++i) {
+    const std::size_t j = (i + 1) % n;
     const auto& a = e.outline[i];
-    const auto& b = e.outline[(i + 1) % n];
+    const auto& b = e.outline[j];
     if (std::abs(a.x - b.x) + std::abs(a.y - b.y) < 1e-6) continue;
-    mesh.addTriangle(v3(a.x, a.y, z0), v3(b.x, b.y, z0), v3(b.x, b.y, z1));
-    mesh.addTriangle(v3(a.x, a.y, z0), v3(b.x, b.y, z1), v3(a.x, a.y, z1));
+    const double za = rise(i), zb = rise(j);
+    mesh.addTriangle(v3(a.x, a.y, z0 + za), v3(b.x, b.y, z0 + zb), v3(b.x, b.y, z1 + zb));
+    mesh.addTriangle(v3(a.x, a.y, z0 + za), v3(b.x, b.y, z1 + zb), v3(a.x, a.y, z1 + za));
   }
 }
 
@@ -62,9 +66,14 @@ StaticColliders::StaticColliders(const StaticScene& scene) {
   ground_.push_back(plane);
 
   sidewalk_mesh_ = std::make_unique<btTriangleMesh>();
+  road_mesh_ = std::make_unique<btTriangleMesh>();
   for (std::size_t i = 0; i < scene.extrusions.size(); ++i) {
     const Extrusion& e = scene.extrusions[i];
-    if (e.kind == SceneKind::kSidewalk) {
+    const bool lane_surface = e.kind == SceneKind::kRoad || e.kind == SceneKind::kJunction;
+    if (lane_surface && !e.outline_z.empty()) {
+      // A road with relief is no longer the ground plane: the wheels stand on its surface.
+      add_to_mesh(e, *road_mesh_, false);
+    } else if (e.kind == SceneKind::kSidewalk) {
       add_to_mesh(e, *sidewalk_mesh_);
     } else if (e.kind == SceneKind::kBuilding && e.height > 0) {
       solids_.push_back(convex_extrusion(e, static_cast<int>(i)));
@@ -75,6 +84,12 @@ StaticColliders::StaticColliders(const StaticScene& scene) {
     walks.shape = std::make_shared<btBvhTriangleMeshShape>(sidewalk_mesh_.get(), true);
     walks.kind = static_cast<int>(BodyKind::kSidewalks);
     ground_.push_back(walks);
+  }
+  if (road_mesh_->getNumTriangles() > 0) {
+    StaticCollider roads;
+    roads.shape = std::make_shared<btBvhTriangleMeshShape>(road_mesh_.get(), true);
+    roads.kind = static_cast<int>(BodyKind::kRoadSurface);
+    ground_.push_back(roads);
   }
   for (std::size_t i = 0; i < scene.boxes.size(); ++i) {
     const Box& b = scene.boxes[i];

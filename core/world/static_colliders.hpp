@@ -3,7 +3,8 @@
 // made from it (shapes are immutable; each world adds its own collision objects): the ground
 // plane, one triangle mesh with every sidewalk's top and walls (the walls are the curbs), and a
 // convex shape per building, box and cylinder. Flat road surfaces get no shape: the ground plane is
-// the road.
+// the road. On a network with relief the lane surfaces form one more triangle mesh (a road that
+// climbs onto a bridge), in the ground group.
 #include <memory>
 #include <vector>
 
@@ -33,7 +34,7 @@ class StaticColliders {
   const std::vector<StaticCollider>& solids() const { return solids_; }
 
  private:
-  std::unique_ptr<btTriangleMesh> sidewalk_mesh_;
+  std::unique_ptr<btTriangleMesh> sidewalk_mesh_, road_mesh_;
   std::vector<StaticCollider> ground_, solids_;
 };
 

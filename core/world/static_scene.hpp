@@ -5,7 +5,9 @@
 //
 // Frame: the map's inertial frame (OpenDRIVE x east, y north), z up, metres. The ground is the
 // plane z = 0; road surfaces lie on it; sidewalks are raised by kSidewalkHeightM, so their
-// road-side wall is the curb.
+// road-side wall is the curb. On a network with relief (RoadNetwork::has_relief) lane surfaces
+// follow the road's height (Extrusion::outline_z), and where a road is above kDeckMinHeightM it
+// stands on a bridge deck (a slab under the road, SceneKind::kBridgeDeck).
 //
 // Primitives (all solids):
 // - Extrusion: a polygon outline in the x-y plane, extruded from z = base_z to base_z + height.
@@ -29,6 +31,9 @@
 namespace e2e::world {
 
 inline constexpr double kSidewalkHeightM = 0.15;
+// A road surface this far above the ground gets a deck under it, kDeckThicknessM thick.
+inline constexpr double kDeckMinHeightM = 0.5;
+inline constexpr double kDeckThicknessM = 0.8;
 
 enum class SceneKind : std::uint8_t {
   kRoad,              // a drivable lane's surface (flat, visual only)
@@ -40,6 +45,7 @@ enum class SceneKind : std::uint8_t {
   kTrafficLightHead,  // the housing of a traffic light's lamps
   kSignPost,          // the post of a speed sign
   kSignPlate,         // the plate of a speed sign
+  kBridgeDeck,        // the slab under a raised road (relief networks only; visual only)
 };
 
 enum class Material : std::uint8_t {
@@ -65,6 +71,9 @@ struct Extrusion {
   std::vector<map::Point2> outline;                     // counter-clockwise, not closed
   std::vector<std::array<std::uint32_t, 3>> triangles;  // of the top face, counter-clockwise
   double base_z = 0, height = 0;
+  // On a network with relief, the lane surfaces follow the road: each outline point's base lies
+  // at base_z + outline_z[i] (the top at that plus height). Empty: flat at base_z.
+  std::vector<double> outline_z;
   map::LaneId lane = map::kNoLane;  // the lane it is the surface of (roads, sidewalks)
   int junction = -1;                // the junction it is the surface of (kJunction)
 };

@@ -90,6 +90,8 @@ bool Traffic::spawn(TrafficVehicle& v, const EgoPresence& ego, double ego_distan
     v.prev_x = v.x;
     v.prev_y = v.y;
     v.prev_yaw = v.yaw;
+    v.prev_z = v.z;
+    v.prev_pitch = v.pitch;
     return true;
   }
   return false;
@@ -113,6 +115,8 @@ void Traffic::place(TrafficVehicle& v) {
   v.prev_x = v.x;
   v.prev_y = v.y;
   v.prev_yaw = v.yaw;
+  v.prev_z = v.z;
+  v.prev_pitch = v.pitch;
   const double moved = distance(p.center.x, p.center.y, v.x, v.y);
   if (moved > 1e-3 && moved < 5.0) {
     v.wheel_steer = std::atan(v.dims.wheelbase * wrap_angle(p.heading - v.yaw) / moved);
@@ -121,6 +125,8 @@ void Traffic::place(TrafficVehicle& v) {
   v.x = p.center.x;
   v.y = p.center.y;
   v.yaw = p.heading;
+  v.z = p.z;
+  v.pitch = p.grade != 0 ? std::atan(p.grade) : 0.0;
 }
 
 void Traffic::rebuild_occupancy(const EgoPresence& ego) {
@@ -199,7 +205,9 @@ Traffic::Constraint Traffic::leader(const TrafficVehicle& v, const EgoPresence& 
   const double c = std::cos(v.yaw), s = std::sin(v.yaw);
   const double ex = ego.x - v.x, ey = ego.y - v.y;
   const double ahead = c * ex + s * ey, side = -s * ex + c * ey;
-  if (ahead > 0 && ahead < 30.0 && std::abs(side) < 0.5 * (v.dims.width + ego.width) + 0.3) {
+  const bool same_level = std::abs(ego.z - v.z) <= map::kSameLevelM;
+  if (same_level && ahead > 0 && ahead < 30.0 &&
+      std::abs(side) < 0.5 * (v.dims.width + ego.width) + 0.3) {
     const double gap = ahead - half - 0.5 * ego.length;
     if (gap < best.gap) {
       best = {gap, std::max(0.0, ego.speed * std::cos(wrap_angle(ego.yaw - v.yaw))), false, 0};
@@ -337,8 +345,14 @@ void Traffic::fill_snapshot(std::vector<VehicleSnapshot>& out) const {
     VehicleSnapshot s;
     s.id = v.id;
     s.ego = false;
-    s.pose.position = {v.x, v.y, 0.0};
+    s.pose.position = {v.x, v.y, v.z};
     s.pose.rotation = {std::cos(0.5 * v.yaw), 0.0, 0.0, std::sin(0.5 * v.yaw)};
+    if (v.pitch != 0) {
+      // Yaw about z, then nose up about the body's left axis (y): q = q_z(yaw) q_y(-pitch).
+      const double cz = std::cos(0.5 * v.yaw), sz = std::sin(0.5 * v.yaw);
+      const double cy = std::cos(-0.5 * v.pitch), sy = std::sin(-0.5 * v.pitch);
+      s.pose.rotation = {cz * cy, -sz * sy, cz * sy, sz * cy};
+    }
     s.pose.yaw = v.yaw;
     s.dimensions = v.dims;
     s.color = v.color;

@@ -40,7 +40,9 @@ struct TrafficVehicle {
   Rgb color{};
   double x = 0, y = 0, yaw = 0;                 // centre on the ground, now
   double prev_x = 0, prev_y = 0, prev_yaw = 0;  // one control step ago
-  double wheel_steer = 0, wheel_spin = 0;       // for drawing
+  // Height of the ground point and pitch (+ nose up) from the lane: 0 on a flat network.
+  double z = 0, pitch = 0, prev_z = 0, prev_pitch = 0;
+  double wheel_steer = 0, wheel_spin = 0;  // for drawing
   double stuck_s = 0;
   bool waiting_red = false;  // stopped at a red light, or queued behind one that is
   bool committed = false;    // has claimed the next junction's lanes
@@ -50,6 +52,7 @@ struct TrafficVehicle {
 // Where the ego is, for traffic to follow it and yield to it.
 struct EgoPresence {
   double x = 0, y = 0, yaw = 0, speed = 0, length = 4.6, width = 1.9;
+  double z = 0;  // of its ground point: traffic on another level (a bridge) ignores it
   map::LaneId lane = map::kNoLane;  // the lane it is on (kNoLane when off every lane)
   double dist = 0;
   // Junction lanes the ego occupies or is about to enter.

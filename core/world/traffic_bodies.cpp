@@ -24,6 +24,18 @@ btTransform pose(double x, double y, double yaw, double half_height) {
   return t;
 }
 
+// On a road with height: the box's centre half its height above the ground point along its
+// tilted up axis; the box's x is forward, so nose up is a negative turn about its y.
+btTransform pose(double x, double y, double z, double yaw, double pitch, double half_height) {
+  if (z == 0 && pitch == 0) return pose(x, y, yaw, half_height);
+  btTransform t;
+  t.setIdentity();
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), f(yaw)) *
+                btQuaternion(btVector3(0, 1, 0), f(-pitch)));
+  t.setOrigin(btVector3(f(x), f(y), f(z)) + t.getBasis() * btVector3(0, 0, f(half_height)));
+  return t;
+}
+
 }  // namespace
 
 TrafficBodies::TrafficBodies(btDiscreteDynamicsWorld& world,
@@ -35,7 +47,8 @@ TrafficBodies::TrafficBodies(btDiscreteDynamicsWorld& world,
     Body& b = bodies_[i];
     b.shape = std::make_unique<btBoxShape>(
         btVector3(f(0.5 * v.dims.length), f(0.5 * v.dims.width), f(0.5 * v.dims.height)));
-    b.motion = std::make_unique<btDefaultMotionState>(pose(v.x, v.y, v.yaw, 0.5 * v.dims.height));
+    b.motion = std::make_unique<btDefaultMotionState>(
+        pose(v.x, v.y, v.z, v.yaw, v.pitch, 0.5 * v.dims.height));
     btRigidBody::btRigidBodyConstructionInfo info(0, b.motion.get(), b.shape.get());
     info.m_friction = 0.5f;
     b.body = std::make_unique<btRigidBody>(info);
@@ -58,9 +71,10 @@ void TrafficBodies::move(const std::vector<TrafficVehicle>& vehicles, double fra
     const bool jumped = distance(v.x, v.y, v.prev_x, v.prev_y) > 5.0;
     const double u = jumped ? 1.0 : fraction;
     const double yaw = v.prev_yaw + u * wrap_angle(v.yaw - v.prev_yaw);
-    bodies_[i].motion->setWorldTransform(pose(v.prev_x + u * (v.x - v.prev_x),
-                                              v.prev_y + u * (v.y - v.prev_y), yaw,
-                                              0.5 * v.dims.height));
+    bodies_[i].motion->setWorldTransform(
+        pose(v.prev_x + u * (v.x - v.prev_x), v.prev_y + u * (v.y - v.prev_y),
+             v.prev_z + u * (v.z - v.prev_z), yaw, v.prev_pitch + u * (v.pitch - v.prev_pitch),
+             0.5 * v.dims.height));
   }
 }
 

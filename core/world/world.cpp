@@ -144,6 +144,14 @@ void World::place_ego(std::uint64_t seed) {
   const double x = start.position.x - std::sin(start.heading) * lateral;
   const double y = start.position.y + std::cos(start.heading) * lateral;
   const double yaw = start.heading + heading;
+  if (network().has_relief()) {
+    // On a road with height the car stands on its start lane's surface, pitched with it.
+    const map::LanePoint p = network().lane_point(first.lane, first.begin);
+    const double lean = p.width > 1e-9 ? (p.z_left - p.z_right) / p.width : 0.0;
+    ego_ = std::make_unique<EgoVehicle>(physics_->bullet(), config_.ego, x, y, yaw,
+                                        p.z + lateral * lean, std::atan(p.grade));
+    return;
+  }
   ego_ = std::make_unique<EgoVehicle>(physics_->bullet(), config_.ego, x, y, yaw,
                                       surface_z(network(), x, y));
 }
@@ -199,6 +207,7 @@ EgoPresence World::presence() const {
   p.x = pose.position.x;
   p.y = pose.position.y;
   p.yaw = pose.yaw;
+  p.z = pose.position.z;
   p.speed = ego_->speed_mps();
   p.length = config_.ego.dimensions.length;
   p.width = config_.ego.dimensions.width;
@@ -228,6 +237,8 @@ EgoSample World::sample() const {
   s.x = pose.position.x;
   s.y = pose.position.y;
   s.yaw = pose.yaw;
+  s.z = pose.position.z;
+  s.has_relief = network().has_relief();
   s.speed_kmh = 3.6 * ego_->speed_mps();
   s.prev_x = prev_x_;
   s.prev_y = prev_y_;
@@ -239,14 +250,20 @@ EgoSample World::sample() const {
 void World::update_measurements() {
   Measurements& m = measurements_;
   const Pose pose = ego_->pose();
-  const map::RouteState& rs = follower_->update(pose.position.x, pose.position.y, pose.yaw);
+  // On a network with height the ego is localised in 3D (on a bridge, not on the road below).
+  const bool relief = network().has_relief();
+  const map::RouteState& rs =
+      relief ? follower_->update(pose.position.x, pose.position.y, pose.yaw, pose.position.z)
+             : follower_->update(pose.position.x, pose.position.y, pose.yaw);
   m.time_s = time_;
   m.step = step_;
   m.pose = pose;
   m.speed_kmh = 3.6 * ego_->speed_mps();
   m.yaw_rate = ego_->yaw_rate();
   m.control = ego_->control();
-  location_ = network().locate(pose.position.x, pose.position.y, pose.yaw);
+  location_ = relief
+                  ? network().locate_3d(pose.position.x, pose.position.y, pose.position.z, pose.yaw)
+                  : network().locate(pose.position.x, pose.position.y, pose.yaw);
   const map::Location& loc = location_;
   m.lane = loc.lane;
   m.lane_offset_m = loc.offset;

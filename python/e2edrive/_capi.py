@@ -77,7 +77,8 @@ class Location(C.Structure):
     _fields_ = [('struct_size', C.c_uint32), ('found', C.c_int32), ('lane_index', C.c_int32),
                 ('road_index', C.c_int32), ('lane_id', C.c_int32), ('s', C.c_double),
                 ('offset_m', C.c_double), ('heading_error', C.c_double),
-                ('in_junction', C.c_int32), ('speed_limit_kmh', C.c_double)]
+                ('in_junction', C.c_int32), ('speed_limit_kmh', C.c_double),
+                ('z', C.c_double)]
 
 
 class DrawParams(C.Structure):
@@ -127,6 +128,8 @@ def _declare_map(lib):
     _fn(lib, 'e2e_map_warning', c_status, VP, C.c_uint32, C.c_char_p, S, P(S))
     # e2e_status_t e2e_map_locate(const e2e_map_t* map, double x, double y, double yaw, e2e_location_t* out);
     _fn(lib, 'e2e_map_locate', c_status, VP, D, D, D, P(Location))
+    # e2e_status_t e2e_map_locate_3d(const e2e_map_t* map, double x, double y, double z, double yaw, e2e_location_t* out);
+    _fn(lib, 'e2e_map_locate_3d', c_status, VP, D, D, D, D, P(Location))
     # e2e_status_t e2e_map_locate_many(const e2e_map_t* map, const double* xyyaw, size_t n, e2e_location_t* out);
     _fn(lib, 'e2e_map_locate_many', c_status, VP, P(D), S, P(Location))
     # e2e_status_t e2e_map_road_id(const e2e_map_t* map, int32_t road_index, char* buf, size_t cap, size_t* needed);

@@ -96,13 +96,22 @@ class Map(Handle):
                 'in_junction': bool(loc.in_junction), 'speed_limit_kmh': loc.speed_limit_kmh,
                 'lane_index': loc.lane_index}
 
-    def locate(self, x, y, yaw=float('nan')):
+    def locate(self, x, y, yaw=float('nan'), z=None):
         """The driving lane at (x, y): a dict with road, lane, s, offset_m, heading_error,
         in_junction, speed_limit_kmh; None when no lane is near. yaw (radians) picks among
-        overlapping junction lanes; without it the nearest lane wins."""
+        overlapping junction lanes; without it the nearest lane wins. With z (the height of the
+        point, m) lanes at another height do not count (a bridge over a road), and the dict
+        also holds 'z', the lane surface's height there."""
         loc = _struct(_capi.Location)
-        check(self._lib.e2e_map_locate(self, float(x), float(y), float(yaw), C.byref(loc)))
-        return self._location_dict(loc)
+        if z is None:
+            check(self._lib.e2e_map_locate(self, float(x), float(y), float(yaw), C.byref(loc)))
+            return self._location_dict(loc)
+        check(self._lib.e2e_map_locate_3d(self, float(x), float(y), float(z), float(yaw),
+                                          C.byref(loc)))
+        out = self._location_dict(loc)
+        if out is not None:
+            out['z'] = loc.z
+        return out
 
     def locate_many(self, points):
         """Locates a sequence of (x, y) or (x, y, yaw) points in one call; a list of dicts/None."""

@@ -84,11 +84,18 @@ typedef struct e2e_location {
   double heading_error; /* yaw minus lane heading, wrapped to [-pi, pi] */
   int32_t in_junction;
   double speed_limit_kmh;
+  double z; /* height of the lane's surface at the point, m (0 on a map without elevation) */
 } e2e_location_t;
 
 /* Locates a pose among the driving lanes. yaw (radians) resolves overlapping junction lanes. */
 E2E_API e2e_status_t e2e_map_locate(const e2e_map_t* map, double x, double y, double yaw,
                                     e2e_location_t* out);
+/* As e2e_map_locate with the height z of the query point (a vehicle's ground point): where lanes
+ * overlap at different heights (a bridge over a road), only lanes within 2 m of z contain it, and
+ * off every lane the nearest is nearest in 3D. On a map without elevation it answers as
+ * e2e_map_locate. */
+E2E_API e2e_status_t e2e_map_locate_3d(const e2e_map_t* map, double x, double y, double z,
+                                       double yaw, e2e_location_t* out);
 /* n poses as x, y, yaw triples; out holds n locations, each with struct_size set by the caller to
  * the same value, and the elements are that many bytes apart (an older caller's shorter struct
  * is stepped through at its own size). */
