@@ -107,6 +107,54 @@ def test_interrupted_and_resumed_equals_uninterrupted(uninterrupted, tmp_path):
         assert (a / model / 'best.e2e').read_bytes() == (b / model / 'best.e2e').read_bytes()
 
 
+def _json_files_whole(folder):
+    """Every JSON file under `folder` parses: a kill left none half-written (temporaries aside,
+    which the next run removes)."""
+    for top, _, files in os.walk(folder):
+        for name in files:
+            if name.endswith('.json') and '.tmp.' not in name:
+                with open(os.path.join(top, name)) as f:
+                    json.load(f)
+
+
+def test_kill_9_at_random_points_then_resume_equals_uninterrupted(uninterrupted, tmp_path):
+    """SIGKILL (no handler runs) three times, each a seeded random time after a seeded random
+    stage began, into the same folder; then a run to the end gives the uninterrupted result."""
+    import random
+    a, _ = uninterrupted
+    b = tmp_path / 'b'
+    cmd = [sys.executable, '-m', 'e2edrive', 'reproduce', '--scale', 'tiny', '--out', str(b)] + MICRO
+    rng = random.Random(20261218)
+    kills = 0
+    for _ in range(3):
+        stage, delay = rng.randint(1, 4), rng.uniform(0.0, 1.5)
+        proc = subprocess.Popen(cmd, env=_env(), stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE, text=True)
+        seen = 0
+        for line in proc.stderr:
+            if line.startswith('== '):
+                seen += 1
+                if seen == stage:
+                    time.sleep(delay)
+                    proc.send_signal(signal.SIGKILL)
+                    break
+        proc.communicate(timeout=300)
+        if proc.returncode == -signal.SIGKILL:
+            kills += 1
+        _json_files_whole(b)
+    assert kills >= 2, 'the runs finished before they could be killed'
+    r = _reproduce(b)
+    assert r.returncode == 0, r.stderr[-3000:]
+    ra = json.loads((a / 'report.json').read_text())
+    rb = json.loads((b / 'report.json').read_text())
+    for key in ('cnn', 'cnn_lstm', 'autopilot', 'test_loss', 'training', 'datasets'):
+        assert ra[key] == rb[key], key
+    for model in ('cnn', 'cnn_lstm'):
+        assert (a / model / 'best.e2e').read_bytes() == (b / model / 'best.e2e').read_bytes()
+    left = [os.path.join(top, p) for top, _, files in os.walk(b) for p in files if '.tmp.' in p]
+    assert not left, left
+
+
 def test_other_settings_into_the_same_folder_are_refused(uninterrupted):
     out, _ = uninterrupted
     r = _reproduce(out, '--seed', '5')
