@@ -26,6 +26,8 @@ std::string q(const std::string& s) {
   return out;
 }
 
+constexpr double kProfileEndToleranceM = 0.01;
+
 class Checker {
  public:
   // Without `tolerated`, the faults that other loaders read past are errors as any other.
@@ -201,7 +203,9 @@ class Checker {
       const odr::ProfileRecord& r = records[i];
       const int line = r.source_line ? r.source_line : road.source_line;
       const std::string where = std::string("<") + element + "> of road " + q(road.id);
-      if (r.s < 0 || r.s > road.length + 1e-6)
+      // A record a rounding error past the end is never in force and harmless: only one that
+      // lies clearly outside the road is a fault.
+      if (r.s < 0 || r.s > road.length + kProfileEndToleranceM)
         bad(line, where + ": attribute 's' = " + num(r.s) + " lies outside the road [0, " +
                       num(road.length) + "]");
       if (i > 0 && r.s < records[i - 1].s)

@@ -220,6 +220,11 @@ void InfractionMonitor::red_lights(const EgoSample& ego, const TrafficLightContr
     if (lights.state(static_cast<int>(li)) != LightState::kRed) continue;
     for (const map::StopLine& line : all[li].stop_lines) {
       if (std::abs(line.center.x - ego.x) > 20 || std::abs(line.center.y - ego.y) > 20) continue;
+      // A stop line on a road below (or above) the ego's is not the ego's to cross.
+      if (ego.has_relief &&
+          std::abs(network_.lane(line.lane).samples.back().z - ego.z) > map::kSameLevelM) {
+        continue;
+      }
       if (!segments_cross(ego.prev_x, ego.prev_y, ego.x, ego.y, line.left.x, line.left.y,
                           line.right.x, line.right.y)) {
         continue;
