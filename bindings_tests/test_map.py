@@ -236,3 +236,14 @@ def test_locate_with_height_picks_the_bridge_or_the_road_below():
         # Without z: the planar answer (by heading), and the dict keeps its keys.
         flat = m.locate(0.5, -1.0, -math.pi / 4)
         assert flat['road'] == 'bridge' and 'z' not in flat
+
+
+def test_cli_locate_with_height_and_its_bad_input():
+    path = os.path.join(MAP_DATA, 'bridge.xodr')
+    up = cli('map', 'locate', path, '--at', '0,0', '--z', '6.5', '--json')
+    down = cli('map', 'locate', path, '--at', '0,0', '--z', '0', '--json')
+    assert up.returncode == 0 and down.returncode == 0, up.stderr + down.stderr
+    assert json.loads(up.stdout)['road'] == 'bridge' and json.loads(up.stdout)['z'] > 5
+    assert json.loads(down.stdout)['road'] == 'ground' and json.loads(down.stdout)['z'] == 0
+    r = cli('map', 'locate', path, '--at', '0,0', '--z', 'nan')
+    assert r.returncode == 2 and '--z' in r.stderr

@@ -27,6 +27,9 @@ def register(sub):
     g = q.add_mutually_exclusive_group(required=True)
     g.add_argument('--at', metavar='X,Y[,YAW]', help='pose in metres (yaw in radians)')
     g.add_argument('--points', metavar='F.csv', help='CSV with x,y[,yaw] per line')
+    q.add_argument('--z', type=float, default=None, metavar='Z',
+                   help='with --at: the height of the point (m); lanes at another height (a '
+                        'bridge over the road, or the road under it) do not count')
     q.add_argument('--json', action='store_true', help='print JSON')
     q.set_defaults(func=run_locate)
 
@@ -110,10 +113,14 @@ def _read_points(path):
 def run_locate(args):
     with _open(args) as m:
         if args.points:
+            if args.z is not None:
+                raise UsageError('--z goes with --at (a CSV of points is located in the plane)')
             _dump(m.locate_many(_read_points(args.points)), args.json)
             return 0
         p = parse_floats(args.at, '--at', (2, 3))
-        loc = m.locate(*p)
+        if args.z is not None and not math.isfinite(args.z):
+            raise UsageError('--z must be a finite height in metres, got %s' % args.z)
+        loc = m.locate(*p, z=args.z)
         if loc is None:
             raise UsageError('no driving lane near %s' % args.at)
         loc.pop('lane_index')
