@@ -45,17 +45,19 @@ SCALES = {
                    test_vehicles=15, frame_stride=2, lstm_init_from_cnn=True),
     # multitown (results/multitown): medium's recording settings with the training driving spread
     # over town1 (30,000 observations) and five generated towns (6,000 each), left turns upsampled
-    # too (large_steer 0.3), 3 CNN epochs and the CNN-LSTM for 2 on shared frames, its head only
+    # too (large_steer 0.3), 3 CNN epochs and the CNN-LSTM for 3 on shared frames, its head only
     # on the CNN's frozen convolutions (dense1 from the CNN too): in results/multitown that gave
     # the lowest validation loss of any model (0.0047 against 0.0053 for the whole model trained
     # from the same warm start) in 10 minutes an epoch instead of 23; its windows where the
     # expert's command changes copied 3 times more (keyframes, against the copycat shortcut of
     # a model with a history): 43% of town2's route instead of 26%, catastrophic failures 0.3
-    # per run instead of 1.5.
+    # per run instead of 1.5, after 2 epochs; its third epoch (the lowest validation loss of the
+    # three) completed 6/10 of town1's route and 3/10 of town2's (51%), its fourth fell back in
+    # both towns (1/10 and 0/10), so 3 epochs.
     # The generated towns give junctions whose pictures differ while the commands mean the same:
     # the CNN so trained followed the unseen town's commands where town1's data alone did not.
     'multitown': dict(train_observations=30000, test_observations=4000, cnn_epochs=3,
-                      lstm_epochs=2, runs=10, time_limit_s=0.0, train_vehicles=20,
+                      lstm_epochs=3, runs=10, time_limit_s=0.0, train_vehicles=20,
                       test_vehicles=15, frame_stride=2, lstm_init_from_cnn=True,
                       shared_frames=True, large_steer=0.3, lstm_freeze_features=True,
                       keyframe_copies=3,
