@@ -128,8 +128,9 @@ def evaluate(agent='autopilot', town='town2', route='default', runs=10, vehicles
     total, message) -> truthy to cancel, optional. brake_threshold, sequence_interval and
     model_threads set a model's driver (docs/EVALUATE.md). Returns {"runs": [...], "summary":
     {...}} (plus "video_frames" with a video); each run has its "trajectory" ([x, y] every
-    0.5 s) and its "events" (every infraction: kind, severity, time_s, x, y, ego_speed_kmh, ...). out=DIR also writes the files of OUT_FILES there (the video as run1.mp4 unless
-    `video` names another path)."""
+    0.5 s) and its "events" (every infraction: kind, severity, time_s, x, y, ego_speed_kmh,
+    ...). out=DIR also writes the files of OUT_FILES there (the video as run1.mp4 unless `video`
+    names another path)."""
     lib = load()
     p = _capi.EvalParams()
     p.struct_size = C.sizeof(_capi.EvalParams)
