@@ -228,6 +228,7 @@ def test_multitown_trains_the_cnn_lstm_head_on_the_cnns_frozen_convolutions(tmp_
         config = make_config(scale)
         assert config['lstm_freeze_features'] is frozen
         assert config['keyframe_copies'] == (3 if frozen else 0)
+        assert config['select_epoch_runs'] == (10 if frozen else 0)
         stages = _Stages(str(tmp_path / scale), config, 2, 2, lambda line: None, None)
         stages.train('cnn_lstm')
         stages.train('cnn')
@@ -235,3 +236,25 @@ def test_multitown_trains_the_cnn_lstm_head_on_the_cnns_frozen_convolutions(tmp_
         assert lstm['freeze_features'] is frozen and lstm['init_all'] is frozen
         assert (lstm['init_from'] is not None) == config['lstm_init_from_cnn']
         assert not cnn['freeze_features'] and cnn['init_from'] is None
+
+
+def test_epochs_chosen_by_driving_the_training_town(tmp_path):
+    """--select-epoch-runs: every epoch of both models driven in the training town, the chosen
+    one (RUN/selected.e2e) is what the test loss and the evaluations use."""
+    out = tmp_path / 'sel'
+    r = _reproduce(out, '--select-epoch-runs', '1')
+    assert r.returncode == 0, r.stderr[-3000:]
+    data = json.loads((out / 'report.json').read_text())
+    assert data['config']['select_epoch_runs'] == 1
+    for model in ('cnn', 'cnn_lstm'):
+        t = data['training'][model]
+        sel = json.loads((out / model / 'selection.json').read_text())
+        assert t['selected_epoch'] == sel['selected_epoch'] in (1, 2)
+        assert [e['epoch'] for e in t['selection']] == [1, 2]
+        assert (out / model / 'selected.e2e').read_bytes() == (
+            out / model / 'epochs' / ('epoch_%03d.e2e' % sel['selected_epoch'])).read_bytes()
+        assert 'select %s epoch in town1' % model in r.stderr
+    assert 'chosen by driving' in (out / 'report.md').read_text()
+    # Resumed: nothing is driven again.
+    r2 = _reproduce(out, '--select-epoch-runs', '1')
+    assert r2.returncode == 0 and '== select' not in r2.stderr, r2.stderr[-2000:]

@@ -53,14 +53,16 @@ SCALES = {
     # a model with a history): 43% of town2's route instead of 26%, catastrophic failures 0.3
     # per run instead of 1.5, after 2 epochs; its third epoch (the lowest validation loss of the
     # three) completed 6/10 of town1's route and 3/10 of town2's (51%), its fourth fell back in
-    # both towns (1/10 and 0/10), so 3 epochs.
+    # both towns (1/10 and 0/10), so 3 epochs, and each model's epoch chosen by 10 runs on
+    # town1's route (select_epoch_runs) rather than by the validation loss, which picked the
+    # fourth.
     # The generated towns give junctions whose pictures differ while the commands mean the same:
     # the CNN so trained followed the unseen town's commands where town1's data alone did not.
     'multitown': dict(train_observations=30000, test_observations=4000, cnn_epochs=3,
                       lstm_epochs=3, runs=10, time_limit_s=0.0, train_vehicles=20,
                       test_vehicles=15, frame_stride=2, lstm_init_from_cnn=True,
                       shared_frames=True, large_steer=0.3, lstm_freeze_features=True,
-                      keyframe_copies=3,
+                      keyframe_copies=3, select_epoch_runs=10,
                       extra_train_towns=['gen:1', 'gen:2', 'gen:3', 'gen:4', 'gen:5'],
                       extra_observations=6000),
     'paper': dict(train_observations=117889, test_observations=23173, cnn_epochs=100,
@@ -82,7 +84,11 @@ COMMON = dict(weathers=list(PAPER_WEATHERS), noise=0.2, recovery=0.2, episode_fr
               lstm_freeze_features=False,
               # Extra copies of the CNN-LSTM windows whose expert label changes (prepare
               # --keyframe-copies); the CNN's samples are not affected.
-              keyframe_copies=0)
+              keyframe_copies=0,
+              # Runs per epoch of choosing each model's epoch by driving the training town's
+              # route (select-epoch, epoch_selection.py): the chosen epoch, not the lowest
+              # validation loss, is then tested; 0: best.e2e, the paper's choice.
+              select_epoch_runs=0)
 MODELS = ('cnn', 'cnn_lstm')
 AGENTS = ('autopilot',) + MODELS
 ROW_NAMES = {'autopilot': 'Autopilot (ours)', 'cnn': 'CNN (ours)', 'cnn_lstm': 'CNN-LSTM (ours)'}
@@ -135,7 +141,8 @@ def _identity(config):
 # Settings added after runs were committed, with the value those runs had: a reproduce.json
 # without one of them means that value.
 _ADDED_SETTINGS = {'shared_frames': False, 'extra_train_towns': [], 'extra_observations': 0,
-                   'large_steer': 0.4, 'lstm_freeze_features': False, 'keyframe_copies': 0}
+                   'large_steer': 0.4, 'lstm_freeze_features': False, 'keyframe_copies': 0,
+                   'select_epoch_runs': 0}
 
 
 def _check_out(out, config):
@@ -264,6 +271,34 @@ class _Stages:
                          learning_rate=c['learning_rate'], shared_frames=c['shared_frames'],
                          resume=os.path.exists(os.path.join(run, 'train.json')))
 
+    def checkpoint(self, model):
+        """The checkpoint that is tested: RUN/selected.e2e when epochs are chosen by driving,
+        else RUN/best.e2e (the lowest validation loss)."""
+        name = 'selected.e2e' if self.config['select_epoch_runs'] > 0 else 'best.e2e'
+        return self.path(model, name)
+
+    def _sequence_interval(self):
+        # in control steps: the recorded frames are frame_stride steps apart
+        return self.config['sequence_interval'] * self.config['frame_stride']
+
+    def select(self, model):
+        """Every epoch of the model driven on the training town's route, the best kept as
+        RUN/selected.e2e (epoch_selection.py); None when the scale does not choose so."""
+        c = self.config
+        if c['select_epoch_runs'] <= 0:
+            return None
+        from .epoch_selection import select_epoch
+        path = self.path(model, 'selection.json')
+        if os.path.exists(path) and os.path.exists(self.checkpoint(model)):
+            with open(path) as f:
+                return json.load(f)
+        return self._run('select %s epoch in %s (%d runs per epoch)' % (
+            model, c['town_train'], c['select_epoch_runs']), select_epoch,
+            run_dir=self.path(model), town=c['town_train'], route='default',
+            runs=c['select_epoch_runs'], vehicles=c['test_vehicles'], seed=c['seed'],
+            sequence_interval=self._sequence_interval(), brake_threshold=c['brake_threshold'],
+            model_threads=self.threads, time_limit_s=c['time_limit_s'])
+
     def test_losses(self):
         path = self.path('test_loss.json')
         if os.path.exists(path):
@@ -273,7 +308,7 @@ class _Stages:
         losses = {}
         for model in MODELS:
             losses[model] = self._run('test loss of %s' % model, test_loss,
-                                      checkpoint=self.path(model, 'best.e2e'),
+                                      checkpoint=self.checkpoint(model),
                                       data=self.path('data', 'test_set'), split='all',
                                       threads=self.threads)
         write_text_atomic(path, json.dumps(losses, indent=1))
@@ -289,14 +324,13 @@ class _Stages:
         if os.path.exists(done):  # written last, atomically
             with open(done) as f:
                 return json.load(f)
-        checkpoint = agent if agent == 'autopilot' else self.path(agent, 'best.e2e')
+        checkpoint = agent if agent == 'autopilot' else self.checkpoint(agent)
         return self._run('evaluate %s in %s (%d runs)' % (agent, town, c['runs']),
                          evaluate, agent=checkpoint, town=town, route='default',
                          runs=c['runs'], vehicles=c['test_vehicles'], seed=c['seed'],
                          weathers=c['weathers'], time_limit_s=c['time_limit_s'],
                          brake_threshold=c['brake_threshold'],
-                         # in control steps: the recorded frames are frame_stride steps apart
-                         sequence_interval=c['sequence_interval'] * c['frame_stride'],
+                         sequence_interval=self._sequence_interval(),
                          model_threads=self.threads,
                          out=out)
 
@@ -320,7 +354,7 @@ class _Stages:
                           for a, e in evaluations.items()},
             'junctions_training_town': {m: junction_outcomes(e, maneuvers[c['town_train']])
                                         for m, e in training_town.items()},
-            'offline_test_set': {m: offline_errors(self.path(m, 'best.e2e'),
+            'offline_test_set': {m: offline_errors(self.checkpoint(m),
                                                    self.path('data', 'test_set'),
                                                    threads=self.threads or 2)
                                  for m in MODELS},
@@ -346,6 +380,10 @@ def reproduce(scale='tiny', out='reproduce', town_train='town1', town_test='town
         t = stages.train(model)
         training[model] = {k: t[k] for k in ('epochs_completed', 'best_epoch', 'best_val_loss',
                                              'stopped_early', 'train_items', 'val_items')}
+        selection = stages.select(model)
+        if selection is not None:
+            training[model]['selected_epoch'] = selection['selected_epoch']
+            training[model]['selection'] = selection['epochs']
     losses = stages.test_losses()
     evaluations = {agent: stages.evaluate(agent) for agent in AGENTS}
     # The same checkpoints in the training town: "did not learn" or "does not generalise".
@@ -394,6 +432,13 @@ def report_markdown(report):
             report['training']['cnn']['best_epoch'], report['training']['cnn']['epochs_completed'],
             report['training']['cnn_lstm']['best_epoch'],
             report['training']['cnn_lstm']['epochs_completed']), '',
+    ]
+    if 'selected_epoch' in report['training']['cnn']:
+        lines += ['Tested: the epochs chosen by driving the training town\'s route (%d runs each; '
+                  'select-epoch): CNN %d, CNN-LSTM %d.' % (
+                      c['select_epoch_runs'], report['training']['cnn']['selected_epoch'],
+                      report['training']['cnn_lstm']['selected_epoch']), '']
+    lines += [
         '## Route completion (paper Table 3)', '', completion_table(ours), '',
         '## Failures per run (paper Table 4)', '', failures_table(ours), '',
         '## Driving score (CARLA leaderboard)', '',

@@ -24,6 +24,9 @@ OVERRIDES = (
     ('--time-limit', 'time_limit_s', float, 'seconds per evaluation run (0: automatic)'),
     ('--extra-observations', 'extra_observations', int,
      'observations recorded in each extra training town'),
+    ('--select-epoch-runs', 'select_epoch_runs', int,
+     "choose each model's epoch by this many runs on the training town's route (select-epoch) "
+     'instead of the lowest validation loss'),
 )
 
 
