@@ -41,6 +41,17 @@ fs::path temp_dir() {
   return dir;
 }
 
+// An untrained CNN's checkpoint at `path`: random weights, which do not move the car.
+void save_untrained_cnn(const std::string& path) {
+  e2e_model_params_t mp;
+  ASSERT_EQ(e2e_model_default_params(&mp), E2E_OK);
+  mp.threads = 1;
+  e2e_model_t* model = nullptr;
+  ASSERT_EQ(e2e_model_create("cnn", &mp, &model), E2E_OK) << last_error();
+  ASSERT_EQ(e2e_model_save(model, path.c_str()), E2E_OK) << last_error();
+  e2e_model_destroy(model);
+}
+
 TEST(EvalApi, DriverDefaultsAreThePapers) {
   e2e_eval_params_t p;
   ASSERT_EQ(e2e_eval_default_params(&p), E2E_OK);
@@ -81,13 +92,7 @@ TEST(EvalApi, TrajectorySizeQueryAndPlot) {
 TEST(EvalApi, CheckpointAgentDrivesAndBadPathsAreNamed) {
   const fs::path dir = temp_dir();
   const std::string checkpoint = (dir / "best.e2e").string();
-  e2e_model_params_t mp;
-  ASSERT_EQ(e2e_model_default_params(&mp), E2E_OK);
-  mp.threads = 1;
-  e2e_model_t* model = nullptr;
-  ASSERT_EQ(e2e_model_create("cnn", &mp, &model), E2E_OK) << last_error();
-  ASSERT_EQ(e2e_model_save(model, checkpoint.c_str()), E2E_OK) << last_error();
-  e2e_model_destroy(model);
+  ASSERT_NO_FATAL_FAILURE(save_untrained_cnn(checkpoint));
 
   e2e_eval_params_t p = short_run(checkpoint.c_str());
   const std::string video = (dir / "run1.mp4").string();
@@ -127,13 +132,7 @@ TEST(EvalApi, CheckpointAgentDrivesAndBadPathsAreNamed) {
 TEST(EvalApi, EventsAreTheRunsInfractionsOneByOne) {
   const fs::path dir = temp_dir();
   const std::string checkpoint = (dir / "best.e2e").string();
-  e2e_model_params_t mp;
-  ASSERT_EQ(e2e_model_default_params(&mp), E2E_OK);
-  mp.threads = 1;
-  e2e_model_t* model = nullptr;
-  ASSERT_EQ(e2e_model_create("cnn", &mp, &model), E2E_OK) << last_error();
-  ASSERT_EQ(e2e_model_save(model, checkpoint.c_str()), E2E_OK) << last_error();
-  e2e_model_destroy(model);
+  ASSERT_NO_FATAL_FAILURE(save_untrained_cnn(checkpoint));
 
   e2e_eval_params_t p = short_run(checkpoint.c_str());
   p.time_limit_s = 3.0;
