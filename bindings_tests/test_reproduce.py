@@ -79,6 +79,18 @@ def test_rerun_of_a_finished_reproduction_changes_nothing(uninterrupted):
     assert (out / 'cnn_lstm' / 'best.e2e').read_bytes() == best
 
 
+def _resume_to_the_same_result(a, b):
+    """Runs the reproduction in `b` to its end: its report and checkpoints are `a`'s."""
+    r = _reproduce(b)
+    assert r.returncode == 0, r.stderr[-3000:]
+    ra = json.loads((a / 'report.json').read_text())
+    rb = json.loads((b / 'report.json').read_text())
+    for key in ('cnn', 'cnn_lstm', 'autopilot', 'test_loss', 'training', 'datasets'):
+        assert ra[key] == rb[key], key
+    for model in ('cnn', 'cnn_lstm'):
+        assert (a / model / 'best.e2e').read_bytes() == (b / model / 'best.e2e').read_bytes()
+
+
 def test_interrupted_and_resumed_equals_uninterrupted(uninterrupted, tmp_path):
     a, _ = uninterrupted
     b = tmp_path / 'b'
@@ -97,14 +109,7 @@ def test_interrupted_and_resumed_equals_uninterrupted(uninterrupted, tmp_path):
     assert proc.returncode != 0, 'the run finished before it could be interrupted'
     assert 'interrupted' in (seen + rest)
     assert not (b / 'report.json').exists()
-    r = _reproduce(b)
-    assert r.returncode == 0, r.stderr[-3000:]
-    ra = json.loads((a / 'report.json').read_text())
-    rb = json.loads((b / 'report.json').read_text())
-    for key in ('cnn', 'cnn_lstm', 'autopilot', 'test_loss', 'training', 'datasets'):
-        assert ra[key] == rb[key], key
-    for model in ('cnn', 'cnn_lstm'):
-        assert (a / model / 'best.e2e').read_bytes() == (b / model / 'best.e2e').read_bytes()
+    _resume_to_the_same_result(a, b)
 
 
 def _json_files_whole(folder):
@@ -143,14 +148,7 @@ def test_kill_9_at_random_points_then_resume_equals_uninterrupted(uninterrupted,
             kills += 1
         _json_files_whole(b)
     assert kills >= 2, 'the runs finished before they could be killed'
-    r = _reproduce(b)
-    assert r.returncode == 0, r.stderr[-3000:]
-    ra = json.loads((a / 'report.json').read_text())
-    rb = json.loads((b / 'report.json').read_text())
-    for key in ('cnn', 'cnn_lstm', 'autopilot', 'test_loss', 'training', 'datasets'):
-        assert ra[key] == rb[key], key
-    for model in ('cnn', 'cnn_lstm'):
-        assert (a / model / 'best.e2e').read_bytes() == (b / model / 'best.e2e').read_bytes()
+    _resume_to_the_same_result(a, b)
     left = [os.path.join(top, p) for top, _, files in os.walk(b) for p in files if '.tmp.' in p]
     assert not left, left
 
