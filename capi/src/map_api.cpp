@@ -58,6 +58,16 @@ e2e::map::Location locate(const e2e::map::RoadNetwork& net, double x, double y, 
   return std::isnan(yaw) ? net.locate(x, y) : net.locate(x, y, yaw);
 }
 
+// The same at a height: only lanes at the query's level count.
+e2e::map::Location locate_3d(const e2e::map::RoadNetwork& net, double x, double y, double z,
+                             double yaw) {
+  require_finite(x, "x");
+  require_finite(y, "y");
+  require_finite(z, "z");
+  return std::isnan(yaw) ? net.locate_3d(x, y, z, e2e::map::LaneSet::kDrivable)
+                         : net.locate_3d(x, y, z, yaw);
+}
+
 e2e_route_t* new_route(e2e::map::Route route) {
   return e2e::capi::adopt_handle(std::make_unique<e2e_route>(e2e_route{std::move(route)}));
 }
@@ -104,14 +114,7 @@ E2E_API e2e_status_t e2e_map_locate_3d(const e2e_map_t* map, double x, double y,
                                        double yaw, e2e_location_t* out) {
   return api_call("e2e_map_locate_3d", [&] {
     require_handle(map, "map");
-    require_finite(x, "x");
-    require_finite(y, "y");
-    require_finite(z, "z");
-    // As for e2e_map_locate, a NaN yaw means "no heading known".
-    const e2e::map::RoadNetwork& net = map->network;
-    fill_location(std::isnan(yaw) ? net.locate_3d(x, y, z, e2e::map::LaneSet::kDrivable)
-                                  : net.locate_3d(x, y, z, yaw),
-                  out);
+    fill_location(locate_3d(map->network, x, y, z, yaw), out);
   });
 }
 
