@@ -30,6 +30,7 @@ def test_defaults_are_the_documented_ones():
     # The paper's numbers in our steering units (CARLA's full lock is twice ours).
     assert p.side_steer_shift == 0.2 and p.small_steer == 0.1 and p.large_steer == 0.4
     assert p.red_light_horizon_m == 12 and p.per_camera_balance == 0 and p.start_windows == 1
+    assert p.light_input == 0  # red only, the paper's
     assert p.sequence_length == 5 and p.sequence_interval == 3
     assert p.train_share == 0.7 and p.augment == 1 and p.include_noisy == 0
     d = _defaults(_capi.DatasetParams, 'e2e_dataset_default_params')

@@ -14,6 +14,7 @@ import pytest
 
 from e2edrive.data import Dataset, collect, prepare, stats
 from e2edrive.errors import E2EError
+from e2edrive.model import Model
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), '..'))
 COLUMNS = ['frame', 'time_s', 'town', 'weather', 'steer', 'throttle', 'brake', 'speed_kmh',
@@ -121,6 +122,28 @@ def test_keyframe_copies_add_cnn_lstm_windows_only(recording, tmp_path):
         plain['train_sequences'] + plain['val_sequences']
     options = json.load(open(str(tmp_path / 'kf' / 'set.json')))['options']
     assert options['keyframe_copies'] == 2 and options['keyframe_change'] == 0
+
+
+def test_light_input_is_stored_with_the_set_and_the_checkpoint(recording, tmp_path):
+    r = cli('prepare', recording, '--out', str(tmp_path / 'ng'), '--light-input', 'not_green',
+            '--json')
+    assert r.returncode == 0, r.stderr
+    set_json = json.load(open(str(tmp_path / 'ng' / 'set.json')))
+    assert set_json['light_input'] == 'not_green'
+    assert set_json['options']['light_input'] == 'not_green'
+    prepare(recording, str(tmp_path / 'red'))
+    assert json.load(open(str(tmp_path / 'red' / 'set.json')))['light_input'] == 'red'
+    r = cli('train', '--data', str(tmp_path / 'ng'), '--model', 'cnn', '--epochs', '1',
+            '--max-batches', '1', '--out', str(tmp_path / 'run'), '--json')
+    assert r.returncode == 0, r.stderr
+    with Model.load(str(tmp_path / 'run' / 'best.e2e')) as m:
+        spec = m.spec
+    assert 'light_input not_green' in spec
+    bad = cli('prepare', recording, '--out', str(tmp_path / 'bad'), '--light-input', 'amber')
+    assert bad.returncode == 2 and 'light-input' in bad.stderr
+    with pytest.raises(ValueError, match='light_input'):
+        prepare(recording, str(tmp_path / 'bad2'), light_input='amber')
+    assert not os.path.exists(str(tmp_path / 'bad2'))
 
 
 def test_killed_campaign_resumes_without_loss_or_duplicates(tmp_path):

@@ -186,7 +186,8 @@ def test_extra_training_towns_are_recorded_and_linked_into_one_recording(tmp_pat
     of links to all their episodes, prepared like any other."""
     from e2edrive.reproduce import _Stages, make_config
     config = make_config('tiny', train_observations=40, test_observations=20, episode_frames=20,
-                         extra_train_towns=['gen:1'], extra_observations=40)
+                         extra_train_towns=['gen:1'], extra_observations=40,
+                         light_input='not_green')
     stages = _Stages(str(tmp_path), config, 2, 2, lambda line: None, None)
     result = stages.collect()
     assert result['train'] == {'town': 'town1 + gen:1', 'observations': 80, 'episodes': 4}
@@ -201,6 +202,10 @@ def test_extra_training_towns_are_recorded_and_linked_into_one_recording(tmp_pat
     assert towns == {'town1', 'gen:1'}
     sets = stages.prepare()
     assert sets['train']['train_samples'] > 0
+    set_json = json.loads((tmp_path / 'data' / 'train_set' / 'set.json').read_text())
+    assert set_json['light_input'] == 'not_green'  # light_input reaches prepare
+    with pytest.raises(ValueError, match='light_input'):
+        make_config('tiny', light_input='amber')
     with pytest.raises(ValueError, match='extra_observations'):
         make_config('tiny', extra_train_towns=['gen:1'])
     # Runs committed before these settings resume as they were.
@@ -210,7 +215,7 @@ def test_extra_training_towns_are_recorded_and_linked_into_one_recording(tmp_pat
     out.mkdir()
     legacy = {k: v for k, v in old.items()
               if k not in ('extra_train_towns', 'extra_observations', 'large_steer',
-                           'lstm_freeze_features', 'keyframe_copies')}
+                           'lstm_freeze_features', 'keyframe_copies', 'light_input')}
     (out / 'reproduce.json').write_text(json.dumps({'config': legacy}))
     _check_out(str(out), old)
 

@@ -140,6 +140,7 @@ e2e_prepare_params_t default_prepare_params() {
   p.start_windows = o.start_windows;
   p.keyframe_copies = o.keyframe_copies;
   p.keyframe_change = o.keyframe_change;
+  p.light_input = static_cast<std::int32_t>(o.light_input);
   return p;
 }
 
@@ -231,6 +232,10 @@ E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepar
     o.start_windows = p.start_windows != 0;
     o.keyframe_copies = p.keyframe_copies;
     o.keyframe_change = p.keyframe_change;
+    if (p.light_input != 0 && p.light_input != 1)
+      fail(ErrorCode::kInvalidArg, "prepare: light_input must be 0 (red) or 1 (not green), got " +
+                                       std::to_string(p.light_input));
+    o.light_input = static_cast<e2e::nn::LightInput>(p.light_input);
     const e2e::data::PrepareResult r = e2e::data::prepare_training_set(recording_dir, o);
     copy_job_result_out(e2e::data::prepare_result_json(r), json, cap, needed);
   });

@@ -89,8 +89,9 @@ world::VehicleControl ModelDriver::drive(std::span<const std::uint8_t> frame,
              std::to_string(frame_width()) + " x " + std::to_string(frame_channels()) + " = " +
              std::to_string(frame_bytes()));
   float measurements[nn::kModelMeasurements];
-  const bool red = nn::red_light_input(m.light == world::LightState::kRed, m.light_distance_m,
-                                       model_->spec().red_light_horizon_m);
+  const bool red =
+      nn::red_light_input(nn::light_marked(static_cast<int>(m.light), model_->spec().light_input),
+                          m.light_distance_m, model_->spec().red_light_horizon_m);
   nn::model_measurements(m.speed_kmh, m.speed_limit_kmh, red, measurements);
   float features[nn::kModelFeatures];
   nn::model_features(measurements, static_cast<std::int32_t>(m.command), features);

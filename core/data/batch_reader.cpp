@@ -33,7 +33,7 @@ std::string BatchReader::read_step(const EpisodeRecord& ep, const LogRow& row, i
                                    int augment, std::uint64_t augment_seed, std::uint8_t* rgb,
                                    float* measurements, std::int32_t& hlc, char& missing) const {
   nn::model_measurements(row.speed_kmh, row.speed_limit_kmh,
-                         nn::red_light_input(row.traffic_light == nn::kRecordedRedLight,
+                         nn::red_light_input(nn::light_marked(row.traffic_light, set_->light_input),
                                              row.light_distance_m, set_->red_light_horizon_m),
                          measurements);
   hlc = row.hlc;

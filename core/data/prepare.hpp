@@ -57,6 +57,8 @@ struct PrepareOptions {
   // (model_inputs.hpp; the paper's ~12 m); 0: anywhere on the route ahead (up to 60 m), as sets
   // made before. Stored in set.json; the trainer puts it into the model's spec.
   double red_light_horizon_m = nn::kPaperRedLightHorizonM;
+  // Which lights the red-light input marks (the paper: red only); stored in set.json.
+  nn::LightInput light_input = nn::LightInput::kRed;
   // Balance per camera sample on its shifted label (as sets made before) instead of per
   // observation on the expert's label.
   bool per_camera_balance = false;

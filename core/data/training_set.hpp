@@ -7,6 +7,7 @@
 
 #include "core/data/recording.hpp"
 #include "core/data/training_index.hpp"
+#include "core/nn/model/driving_inputs.hpp"
 
 namespace e2e::data {
 
@@ -16,6 +17,7 @@ struct TrainingSet {
   // The red-light input's horizon the set was prepared with (model_inputs.hpp); 0 in sets made
   // before it was a choice (a red light anywhere on the route ahead).
   double red_light_horizon_m = 0;
+  nn::LightInput light_input = nn::LightInput::kRed;  // set.json "light_input" (absent: red)
   std::vector<EpisodeRecord> episodes;
   std::vector<IndexItem> samples, sequences;
   BadDataReport bad;

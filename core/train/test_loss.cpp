@@ -26,6 +26,7 @@ TestLossResult test_loss(const std::string& checkpoint, const std::string& set_d
   // whatever horizon the test set was prepared with.
   const std::shared_ptr<data::TrainingSet> loaded = data::load_training_set(set_dir);
   loaded->red_light_horizon_m = model->spec().red_light_horizon_m;
+  loaded->light_input = model->spec().light_input;
   const std::shared_ptr<const data::TrainingSet> set = loaded;
   const std::string kind = model->spec().sequence > 1 ? "sequences" : "samples";
 

@@ -200,6 +200,12 @@ void Run::open_or_resume() {
              " m) is not the set's (" + std::to_string(set_->red_light_horizon_m) + " m, " +
              c_.set_dir + "/set.json)");
   spec.red_light_horizon_m = set_->red_light_horizon_m;
+  if (spec.light_input != nn::LightInput::kRed && spec.light_input != set_->light_input)
+    fail(ErrorCode::kInvalidArg,
+         std::string("train: the model spec's light_input (") +
+             nn::light_input_name(spec.light_input) + ") is not the set's (" +
+             nn::light_input_name(set_->light_input) + ", " + c_.set_dir + "/set.json)");
+  spec.light_input = set_->light_input;
   nn::ModelOptions mo;
   mo.seed = c_.seed;
   mo.threads = c_.threads;

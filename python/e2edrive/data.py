@@ -124,6 +124,15 @@ def stats(recording, skip_bad=False, check_images=False, steer_bins=20, threads=
     return _json_out(lib.e2e_data_stats, str(recording).encode(), C.byref(p))
 
 
+LIGHT_INPUTS = ('red', 'not_green')  # e2e_prepare_params_t.light_input 0, 1
+
+
+def _light_input(name):
+    if name not in LIGHT_INPUTS:
+        raise ValueError('light_input must be one of %s, got %r' % (', '.join(LIGHT_INPUTS), name))
+    return LIGHT_INPUTS.index(name)
+
+
 _PREPARE_FIELDS = {
     'side_cameras': bool, 'side_steer_shift': float, 'augment': bool, 'include_noisy': bool,
     'small_steer': float, 'small_steer_keep': float, 'large_steer': float,
@@ -131,13 +140,14 @@ _PREPARE_FIELDS = {
     'train_share': float, 'sequence_length': int, 'sequence_interval': int, 'seed': int,
     'skip_bad': bool, 'threads': int, 'red_light_horizon_m': float,
     'per_camera_balance': bool, 'start_windows': bool, 'keyframe_copies': int,
-    'keyframe_change': float,
+    'keyframe_change': float, 'light_input': _light_input,
 }
 
 
 def prepare(recording, out, **options):
     """Makes a training set in `out` from a recording; options as e2e_prepare_params_t's fields
-    (side_steer_shift=0.2, small_steer_keep=0.3, red_light_horizon_m=12, seed=0, ...); an option
+    (side_steer_shift=0.2, small_steer_keep=0.3, red_light_horizon_m=12, light_input='red' or
+    'not_green', seed=0, ...); an option
     given as None keeps the library's default. Returns the summary dict."""
     lib = load()
     p = _struct(_capi.PrepareParams, 'e2e_prepare_default_params')

@@ -88,7 +88,10 @@ COMMON = dict(weathers=list(PAPER_WEATHERS), noise=0.2, recovery=0.2, episode_fr
               # Runs per epoch of choosing each model's epoch by driving the training town's
               # route (select-epoch, epoch_selection.py): the chosen epoch, not the lowest
               # validation loss, is then tested; 0: best.e2e, the paper's choice.
-              select_epoch_runs=0)
+              select_epoch_runs=0,
+              # The lights the red-light input marks (prepare --light-input): red, the paper's,
+              # or not_green.
+              light_input='red')
 MODELS = ('cnn', 'cnn_lstm')
 AGENTS = ('autopilot',) + MODELS
 ROW_NAMES = {'autopilot': 'Autopilot (ours)', 'cnn': 'CNN (ours)', 'cnn_lstm': 'CNN-LSTM (ours)'}
@@ -126,6 +129,8 @@ def make_config(scale='tiny', town_train='town1', town_test='town2', seed=0, **o
     if config['extra_train_towns'] and int(config['extra_observations']) < 1:
         raise ValueError('extra_observations must be at least 1 with extra training towns, got %r'
                          % config['extra_observations'])
+    if config['light_input'] not in ('red', 'not_green'):
+        raise ValueError("light_input must be 'red' or 'not_green', got %r" % config['light_input'])
     for key in ('train_observations', 'test_observations', 'cnn_epochs', 'lstm_epochs', 'runs',
                 'episode_frames'):
         if int(config[key]) < 1:
@@ -142,7 +147,7 @@ def _identity(config):
 # without one of them means that value.
 _ADDED_SETTINGS = {'shared_frames': False, 'extra_train_towns': [], 'extra_observations': 0,
                    'large_steer': 0.4, 'lstm_freeze_features': False, 'keyframe_copies': 0,
-                   'select_epoch_runs': 0}
+                   'select_epoch_runs': 0, 'light_input': 'red'}
 
 
 def _check_out(out, config):
@@ -242,7 +247,8 @@ class _Stages:
         test_options = dict(augment=False, small_steer_keep=1.0, large_steer_copies=0,
                             balance_hlc=False, stationary_keep=1.0)
         train_options = dict(large_steer=self.config['large_steer'],
-                             keyframe_copies=self.config['keyframe_copies'])
+                             keyframe_copies=self.config['keyframe_copies'],
+                             light_input=self.config['light_input'])
         for name, options in (('train', train_options), ('test', test_options)):
             out = self.path('data', '%s_set' % name)
             set_json = os.path.join(out, 'set.json')

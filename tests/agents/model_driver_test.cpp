@@ -211,8 +211,42 @@ TEST(ModelDriver, RedLightCountsWithinTheSpecsHorizonOnly) {
     return driver.last_prediction();
   };
   const auto none = predict(world::LightState::kNone, -1);
-  EXPECT_EQ(predict(world::LightState::kRed, 30), none);  // beyond the horizon: not red
-  EXPECT_NE(predict(world::LightState::kRed, 8), none);   // within it: red
+  EXPECT_EQ(predict(world::LightState::kRed, 30), none);    // beyond the horizon: not red
+  EXPECT_NE(predict(world::LightState::kRed, 8), none);     // within it: red
+  EXPECT_EQ(predict(world::LightState::kYellow, 8), none);  // red only: yellow is not marked
+}
+
+// A model trained with light_input not_green is given 1 for a yellow light too (within the
+// horizon), the same input as for a red one; green stays 0.
+TEST(ModelDriver, NotGreenLightInputMarksYellowAsRed) {
+  EXPECT_TRUE(nn::light_marked(nn::kRecordedYellowLight, nn::LightInput::kNotGreen));
+  EXPECT_FALSE(nn::light_marked(nn::kRecordedYellowLight, nn::LightInput::kRed));
+  EXPECT_TRUE(nn::light_marked(nn::kRecordedRedLight, nn::LightInput::kRed));
+  for (int state : {0, 1}) {  // none, green
+    EXPECT_FALSE(nn::light_marked(state, nn::LightInput::kNotGreen));
+    EXPECT_FALSE(nn::light_marked(state, nn::LightInput::kRed));
+  }
+  const std::string spec = std::string(kTinySequenceModel)
+                               .replace(std::string(kTinySequenceModel).find("sequence 5"), 10,
+                                        "sequence 5\nred_light_horizon 12\nlight_input not_green");
+  ASSERT_EQ(nn::resolve_model_spec(spec).light_input, nn::LightInput::kNotGreen);
+  auto predict = [&](world::LightState light, double distance) {
+    nn::ModelOptions o;
+    o.seed = 3;
+    o.threads = 1;
+    ModelDriver driver(std::make_unique<nn::Model>(nn::resolve_model_spec(spec), o));
+    world::Measurements m = measurements(1);
+    m.light = light;
+    m.light_distance_m = distance;
+    driver.drive(frame(driver.frame_bytes(), 1), m);
+    return driver.last_prediction();
+  };
+  const auto none = predict(world::LightState::kNone, -1);
+  const auto red = predict(world::LightState::kRed, 8);
+  EXPECT_NE(red, none);
+  EXPECT_EQ(predict(world::LightState::kYellow, 8), red);
+  EXPECT_EQ(predict(world::LightState::kYellow, 30), none);  // beyond the horizon
+  EXPECT_EQ(predict(world::LightState::kGreen, 8), none);
 }
 
 }  // namespace

@@ -20,9 +20,10 @@ namespace {
 using testing::fresh_dir;
 using testing::write_synthetic_recording;
 
-std::string prepared_set() {
+std::string prepared_set(nn::LightInput light_input = nn::LightInput::kRed) {
   PrepareOptions o;
   o.out = fresh_dir("set");
+  o.light_input = light_input;
   prepare_training_set(write_synthetic_recording(fresh_dir("rec")), o);
   return o.out;
 }
@@ -170,6 +171,33 @@ TEST(BatchReader, RedLightInputFollowsTheSetsHorizon) {
   }
   EXPECT_GT(on, 0);
   EXPECT_GT(red_beyond, 0);  // red lights further away are there, and read as 0
+}
+
+// A set prepared with light_input not_green gives 1 for yellow lights within the horizon too.
+TEST(BatchReader, NotGreenLightInputMarksYellowWithinTheHorizon) {
+  const auto set = load_training_set(prepared_set(nn::LightInput::kNotGreen));
+  ASSERT_EQ(set->light_input, nn::LightInput::kNotGreen);
+  BatchReaderOptions o;
+  o.batch_size = 4096;
+  o.shuffle = false;
+  BatchReader reader(set, o);
+  std::vector<const IndexItem*> train;
+  for (const IndexItem& it : set->samples)
+    if (it.train) train.push_back(&it);
+  Batch b;
+  reader.next(b);
+  int yellow_on = 0, green_near = 0;
+  for (int i = 0; i < b.count; ++i) {
+    const IndexItem& it = *train[static_cast<std::size_t>(i)];
+    const LogRow& row = set->episodes[static_cast<std::size_t>(it.episode)].rows[it.rows[0]];
+    const bool near = row.light_distance_m >= 0 && row.light_distance_m <= 12.0;
+    const bool want = (row.traffic_light == 3 || row.traffic_light == 2) && near;
+    EXPECT_EQ(b.measurements[static_cast<std::size_t>(i) * 3 + 2], want ? 1.0f : 0.0f) << i;
+    yellow_on += want && row.traffic_light == 2 ? 1 : 0;
+    green_near += row.traffic_light == 1 && near ? 1 : 0;
+  }
+  EXPECT_GT(yellow_on, 0);
+  EXPECT_GT(green_near, 0);  // green lights within the horizon are there, and read as 0
 }
 
 TEST(BatchReader, MissingImageSurfacesFromNextNamingTheFile) {

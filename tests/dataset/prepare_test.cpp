@@ -274,6 +274,33 @@ TEST(Prepare, TheRedLightHorizonIsStoredInTheSet) {
   EXPECT_EQ(old.loaded->red_light_horizon_m, 0.0);
 }
 
+TEST(Prepare, TheLightInputIsStoredInTheSet) {
+  const Prepared red = prepare();
+  EXPECT_EQ(red.loaded->light_input, nn::LightInput::kRed);
+  EXPECT_EQ(
+      parse_json(read_file(red.set + "/set.json"), "set.json").at("light_input", "").as_string(""),
+      "red");
+  PrepareOptions o;
+  o.light_input = nn::LightInput::kNotGreen;
+  const Prepared ng = prepare(o, red.recording);
+  EXPECT_EQ(ng.loaded->light_input, nn::LightInput::kNotGreen);
+  const JsonValue v = parse_json(read_file(ng.set + "/set.json"), "set.json");
+  EXPECT_EQ(v.at("options", "").at("light_input", "").as_string(""), "not_green");
+  // The input is read from the log at training time: the samples are the same.
+  EXPECT_EQ(read_file(ng.set + "/samples.csv"), read_file(red.set + "/samples.csv"));
+  // A set.json with another value is refused, naming the field.
+  std::string text = read_file(ng.set + "/set.json");
+  text.replace(text.find("\"not_green\""), 11, "\"amber\"");
+  write_file_atomic(ng.set + "/set.json", text);
+  try {
+    load_training_set(ng.set);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kFormat);
+    EXPECT_NE(std::string(e.what()).find("light_input"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Prepare, AHorizonNeedsTheLoggedLightDistance) {
   const std::string rec = write_synthetic_recording(fresh_dir("rec"));
   // Rewrite one episode's log as a recording made before light_distance_m.

@@ -65,6 +65,27 @@ TEST(ModelSpec, FormatRoundTrips) {
   EXPECT_NE(format_model_spec(s).find("conv 8 3x5 stride=2x1 relu"), std::string::npos);
 }
 
+TEST(ModelSpec, TheLightInputRoundTripsAndIsWrittenOnlyWhenNotRed) {
+  const ModelSpec s = parse_model_spec(kHead + "light_input not_green\nflatten\ndense 3\n");
+  EXPECT_EQ(s.light_input, LightInput::kNotGreen);
+  EXPECT_EQ(parse_model_spec(format_model_spec(s)), s);
+  EXPECT_NE(format_model_spec(s).find("light_input not_green"), std::string::npos);
+  const ModelSpec red = parse_model_spec(kHead + "light_input red\nflatten\ndense 3\n");
+  EXPECT_EQ(red.light_input, LightInput::kRed);
+  // The paper's input is not written, so red-only checkpoints read as before the choice.
+  EXPECT_EQ(format_model_spec(red).find("light_input"), std::string::npos);
+  EXPECT_EQ(resolve_model_spec("cnn_lstm").light_input, LightInput::kRed);
+  for (const char* bad : {"light_input yellow\n", "light_input\n", "light_input red red\n",
+                          "light_input red\nlight_input red\n"}) {
+    try {
+      parse_model_spec(kHead + bad + "flatten\ndense 3\n");
+      FAIL() << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("light_input"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ModelSpec, TheRedLightHorizonRoundTrips) {
   const ModelSpec s = parse_model_spec(kHead + "red_light_horizon 12.5\nflatten\ndense 3\n");
   EXPECT_EQ(s.red_light_horizon_m, 12.5);

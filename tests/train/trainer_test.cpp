@@ -9,6 +9,8 @@
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
 #include "core/data/json_text.hpp"
+#include "core/data/prepare.hpp"
+#include "core/data/training_set.hpp"
 #include "core/nn/io/checkpoint.hpp"
 #include "core/train/test_loss.hpp"
 #include "tests/nn/tiny_models.hpp"
@@ -256,6 +258,37 @@ TEST(Trainer, TheCheckpointCarriesTheSetsRedLightHorizon) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::kInvalidArg);
     EXPECT_NE(std::string(e.what()).find("red_light_horizon"), std::string::npos) << e.what();
+  }
+}
+
+// The light input the same way: the set's choice goes into the checkpoint, a spec that names
+// another is refused, and test_loss reads the set with the checkpoint's input.
+TEST(Trainer, TheCheckpointCarriesTheSetsLightInput) {
+  const std::string set = fresh_dir("set_ng");
+  data::PrepareOptions po;
+  po.out = set;
+  po.light_input = nn::LightInput::kNotGreen;
+  data::prepare_training_set(data::load_training_set(tiny_set())->source, po);
+  const std::string run = fresh_dir("run");
+  TrainConfig c = tiny_config(run);
+  c.set_dir = set;
+  c.epochs = 1;
+  c.max_batches = 1;
+  train_model(c);
+  nn::ModelOptions mo;
+  EXPECT_EQ(nn::load_checkpoint(run + "/best.e2e", mo)->spec().light_input,
+            nn::LightInput::kNotGreen);
+  TestLossOptions tl;
+  EXPECT_NO_THROW(test_loss(run + "/best.e2e", tiny_set(), tl));
+  TrainConfig other = tiny_config(fresh_dir("other"));
+  other.model =
+      std::string(kSetCnn).insert(std::string(kSetCnn).find("crop"), "light_input not_green\n");
+  try {
+    train_model(other);  // the tiny set is red-only
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidArg);
+    EXPECT_NE(std::string(e.what()).find("light_input"), std::string::npos) << e.what();
   }
 }
 

@@ -107,6 +107,9 @@ typedef struct e2e_prepare_params {
   /* Appended in ABI 2.x: */
   int32_t keyframe_copies; /* default 0: extra copies of CNN-LSTM windows whose label changes */
   double keyframe_change;  /* default 0.1: the change in steer, throttle or brake that counts */
+  /* Appended later in ABI 2.x: */
+  int32_t light_input; /* lights the red-light input marks: 0 (default) red, the paper's;
+                          1 red and yellow (the expert stops on both); stored in set.json */
 } e2e_prepare_params_t;
 
 E2E_API e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params);

@@ -10,7 +10,8 @@ namespace e2e::nn {
 inline constexpr int kModelMeasurements = 3;
 inline constexpr int kModelHlcs = 4;
 inline constexpr int kModelFeatures = kModelMeasurements + kModelHlcs;
-inline constexpr int kRecordedRedLight = 3;  // log.csv traffic_light value of a red light
+inline constexpr int kRecordedYellowLight = 2;  // log.csv traffic_light value of a yellow light
+inline constexpr int kRecordedRedLight = 3;     // log.csv traffic_light value of a red light
 
 // The paper's code marked the nearest light facing the car within about 12 m (NOTES.md); the
 // world reports the light that governs the route up to 60 m ahead with its distance. The input
@@ -20,6 +21,21 @@ inline constexpr int kRecordedRedLight = 3;  // log.csv traffic_light value of a
 inline constexpr double kPaperRedLightHorizonM = 12.0;
 inline bool red_light_input(bool red, double distance_m, double horizon_m) {
   return red && (horizon_m <= 0 || (distance_m >= 0 && distance_m <= horizon_m));
+}
+
+// Which light states the input marks. The paper's is red only; the expert stops on a yellow it
+// can stop for too, so with kRed a yellow light it brakes for gives the model an input of 0 and
+// the red that follows comes when the car is already at the line. kNotGreen marks yellow as
+// well (a prepare-time choice stored with the set and the checkpoint, as the horizon is).
+enum class LightInput { kRed = 0, kNotGreen = 1 };
+inline constexpr const char* light_input_name(LightInput l) {
+  return l == LightInput::kNotGreen ? "not_green" : "red";
+}
+// The light state as recorded (log.csv traffic_light: 0 none, 1 green, 2 yellow, 3 red) and the
+// choice: whether the input counts it, before the horizon.
+inline bool light_marked(int recorded_state, LightInput l) {
+  return recorded_state == kRecordedRedLight ||
+         (l == LightInput::kNotGreen && recorded_state == kRecordedYellowLight);
 }
 
 // The three measurement inputs.

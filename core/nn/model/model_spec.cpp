@@ -160,7 +160,8 @@ LayerSpec parse_layer(const LineParser& p, const std::vector<std::string_view>& 
     l.units = p.positive(w[1], "lstm units");
   } else {
     p.error("unknown statement '" + std::string(op) +
-            "' (model, image, input, sequence, red_light_horizon, crop, normalise, conv, relu, "
+            "' (model, image, input, sequence, red_light_horizon, light_input, crop, normalise, "
+            "conv, relu, "
             "flatten, dropout, "
             "concat, dense, lstm, output)");
   }
@@ -191,7 +192,7 @@ int ModelSpec::features_per_step() const {
 ModelSpec parse_model_spec(std::string_view text) {
   ModelSpec s;
   bool have_name = false, have_image = false, have_sequence = false, have_output = false,
-       have_horizon = false;
+       have_horizon = false, have_light_input = false;
   std::set<std::string, std::less<>> names;
   std::int64_t input_values = 0;
   int line_no = 0;
@@ -211,7 +212,7 @@ ModelSpec parse_model_spec(std::string_view text) {
     if (have_output) p.error("nothing may follow the output statement");
     const std::string_view op = w[0];
     const bool header = op == "model" || op == "image" || op == "input" || op == "sequence" ||
-                        op == "red_light_horizon";
+                        op == "red_light_horizon" || op == "light_input";
     if (header && !s.layers.empty()) p.error(std::string(op) + " must come before the layers");
     if (op == "model") {
       if (have_name) p.error("model is given twice");
@@ -250,6 +251,12 @@ ModelSpec parse_model_spec(std::string_view text) {
       if (w.size() != 2) p.error("red_light_horizon takes metres, e.g. red_light_horizon 12");
       s.red_light_horizon_m = p.metres(w[1], "red light horizon");
       have_horizon = true;
+    } else if (op == "light_input") {
+      if (have_light_input) p.error("light_input is given twice");
+      if (w.size() != 2 || (w[1] != "red" && w[1] != "not_green"))
+        p.error("light_input takes red or not_green");
+      s.light_input = w[1] == "red" ? LightInput::kRed : LightInput::kNotGreen;
+      have_light_input = true;
     } else if (op == "output") {
       if (w.size() < 2) p.error("output needs one or more names");
       for (std::size_t i = 1; i < w.size(); ++i) {
@@ -276,6 +283,10 @@ std::string format_model_spec(const ModelSpec& s) {
   if (s.sequence != 1) o << "sequence " << s.sequence << "\n";
   if (s.red_light_horizon_m > 0)
     o << "red_light_horizon " << format_number(s.red_light_horizon_m) << "\n";
+  // Written only when not the paper's, so that the text (and the checkpoint) of a red-only
+  // model is what it was before the choice existed.
+  if (s.light_input != LightInput::kRed)
+    o << "light_input " << light_input_name(s.light_input) << "\n";
   for (const LayerSpec& l : s.layers) {
     switch (l.kind) {
       case LayerKind::kCrop:

@@ -8,6 +8,8 @@
 //   red_light_horizon 12          the red-light input counts a red light only within this many
 //                                 metres of its stop line (as the training set was prepared; the
 //                                 model driver gives the same); absent: any light on the route
+//   light_input not_green         the input marks yellow lights too (absent: red only, the
+//                                 paper's); as the training set was prepared
 //   crop top=70                   top= bottom= left= right=
 //   normalise                     x / 255 - 0.5
 //   conv 24 5x5 stride=2 relu     filters, kernel (KxK or K), stride=S or SHxSW, optional relu
@@ -20,6 +22,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "core/nn/model/driving_inputs.hpp"
 
 namespace e2e::nn {
 
@@ -59,6 +63,7 @@ struct ModelSpec {
   std::vector<VectorInput> vectors;
   int sequence = 1;
   double red_light_horizon_m = 0;  // 0: not given (a red light anywhere on the route ahead)
+  LightInput light_input = LightInput::kRed;
   std::vector<LayerSpec> layers;
   std::vector<std::string> outputs;
   bool operator==(const ModelSpec&) const = default;

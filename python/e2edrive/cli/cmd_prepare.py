@@ -35,6 +35,9 @@ def register(sub):
     p.add_argument('--red-light-horizon', type=float, default=None, metavar='M',
                    help='the red-light input is on within M metres of the stop line (default 12, '
                         "the paper's; 0: the route's light up to 60 m ahead)")
+    p.add_argument('--light-input', choices=('red', 'not_green'), default=None,
+                   help="the lights the red-light input marks: red (default, the paper's) or "
+                        'not_green (yellow too: the expert stops on both)')
     p.add_argument('--per-camera-balance', action='store_true',
                    help='balance each camera sample on its shifted label (as sets made before)')
     p.add_argument('--no-start-windows', action='store_true',
@@ -86,7 +89,7 @@ def run(args):
                 stationary_keep=args.stationary_keep, train_share=args.train_share,
                 sequence_length=args.sequence_length, sequence_interval=args.sequence_interval,
                 seed=args.seed, skip_bad=args.skip_bad,
-                red_light_horizon_m=args.red_light_horizon,
+                red_light_horizon_m=args.red_light_horizon, light_input=args.light_input,
                 per_camera_balance=args.per_camera_balance,
                 start_windows=not args.no_start_windows,
                 keyframe_copies=args.keyframe_copies, keyframe_change=args.keyframe_change)

@@ -27,6 +27,9 @@ OVERRIDES = (
     ('--select-epoch-runs', 'select_epoch_runs', int,
      "choose each model's epoch by this many runs on the training town's route (select-epoch) "
      'instead of the lowest validation loss'),
+    ('--light-input', 'light_input', str,
+     "the lights the red-light input marks: red (the paper's) or not_green (prepare "
+     '--light-input)'),
 )
 
 
