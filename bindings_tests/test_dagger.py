@@ -127,6 +127,28 @@ def test_freeze_features_fine_tunes_the_head_only(start, uninterrupted, tmp_path
     _check_out(str(legacy), json.loads((a / 'dagger.json').read_text())['config'])
 
 
+def test_extra_towns_are_driven_each_round_and_aggregated(start, tmp_path):
+    """--extra-towns: the learner drives and is corrected in every town of the list too, each
+    town's frames on their own, all of them in the round's aggregate and its figures."""
+    out = tmp_path / 'towns'
+    report = run_micro(start, out, runs=1, extra_towns=['gen:1'], extra_observations=20)
+    r1 = report['rounds'][1]
+    assert r1['models']['cnn']['recorded'] == 40 + 20
+    assert r1['observations']['cnn'] == 80 + 40 + 20
+    round_dir = out / 'cnn' / 'round_1'
+    assert (round_dir / 'recording_1_gen_1').is_dir()
+    names = sorted(os.listdir(round_dir / 'aggregate'))
+    assert [n for n in names if n.startswith('r1_1_gen_1_')] == ['r1_1_gen_1_ep00000']
+    towns = {json.loads((round_dir / 'aggregate' / n / 'meta.json').read_text())['town']
+             for n in names if n.startswith('r1')}
+    assert towns == {'town1', 'gen:1'}
+    assert 'and 20 in each of gen:1' in (out / 'report.md').read_text()
+    with pytest.raises(ValueError, match='extra_observations'):
+        run_micro(start, tmp_path / 'z', extra_towns=['gen:1'])
+    with pytest.raises(ValueError, match='named twice'):
+        run_micro(start, tmp_path / 'z', extra_towns=['town1'], extra_observations=5)
+
+
 def test_bad_input_is_named(start, tmp_path):
     with pytest.raises(DaggerError, match='no such checkpoint'):
         dagger([str(tmp_path / 'missing.e2e')], out=str(tmp_path / 'x'))

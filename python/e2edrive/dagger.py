@@ -8,6 +8,7 @@ Round 0 is the trained model as given. Each round r = 1..N, for each model on it
      command taking over at each step with probability beta_r (schedule(r); by default
      expert_share * share_decay ** (r - 1)); the expert labels every frame, the three cameras are
      recorded, episodes end as evaluation ends them (off route, stuck)    OUT/<model>/round_r/recording
+     (and in each of extra_towns the same way          OUT/<model>/round_r/recording_<k>_<town>)
   2. aggregate: the model's own training recording and every round's recording so far, as one
      recording of links (no copies)                                   OUT/<model>/round_r/aggregate
   3. prepare it with the options of the model's own training set (side cameras, augmentation,
@@ -32,6 +33,7 @@ import time
 from .atomic import save_figure_atomic, write_text_atomic
 from .data import _PREPARE_FIELDS, PAPER_WEATHERS, collect, prepare
 from .evaluate import evaluate
+from .reproduce import _folder_name
 
 # The loop's settings and their defaults (docs/DAGGER.md says why these values).
 DEFAULTS = dict(
@@ -43,6 +45,10 @@ DEFAULTS = dict(
     learning_rate=3e-4,      # Adam, fresh each round: a third of the paper's 1e-3
     max_batches=0,           # per epoch and split (0: the whole aggregate)
     town='town1',            # where the learner drives and is corrected
+    # More towns where the learner drives each round (extra_observations frames in each), so
+    # that its corrected states come from the towns its training data came from (a model
+    # trained on town1 and generated towns, corrected in town1 only, learned town1).
+    extra_towns=[], extra_observations=0,
     test_town='town2',       # the unseen town of the evaluation
     runs=10, test_vehicles=15, train_vehicles=20,
     vehicles=[0, 20],        # traffic settings of the recorded episodes
@@ -60,7 +66,7 @@ DEFAULTS = dict(
 )
 MODELS = ('cnn', 'cnn_lstm')
 # Settings added after runs were made, with the value those runs had.
-_ADDED_SETTINGS = {'freeze_features': False}
+_ADDED_SETTINGS = {'freeze_features': False, 'extra_towns': [], 'extra_observations': 0}
 
 
 class ConfigMismatch(ValueError):
@@ -155,9 +161,9 @@ def _observations(recording):
     return sum(int(m.get('frames', 0)) for m in _episode_metas(recording))
 
 
-def _learner_share(recording):
-    """The share of the recording's frames the learner drove (episodes weighted by frames)."""
-    metas = list(_episode_metas(recording))
+def _learner_share_of(recordings):
+    """The share of the recordings' frames the learner drove (episodes weighted by frames)."""
+    metas = [m for recording in recordings for m in _episode_metas(recording)]
     frames = sum(int(m.get('frames', 0)) for m in metas)
     driven = sum(float(m.get('learner_share', 0.0)) * int(m.get('frames', 0)) for m in metas)
     return driven / frames if frames else 0.0
@@ -221,28 +227,47 @@ class Dagger:
         times[label] = round(times.get(label, 0.0) + seconds, 1)
         write_text_atomic(path, json.dumps(times, indent=1))
 
+    def recordings(self, r):
+        """Round r's recordings: [(aggregate prefix, town, folder, observations)], the training
+        town's first (OUT/.../round_r/recording, as before extra towns existed)."""
+        c = self.config
+        out = [('r%d' % r, c['town'], self.path(r, 'recording'), c['observations'])]
+        for k, town in enumerate(c['extra_towns'], start=1):
+            name = '%d_%s' % (k, _folder_name(town))
+            out.append(('r%d_%s' % (r, name), town, self.path(r, 'recording_' + name),
+                        c['extra_observations']))
+        return out
+
     def collect(self, r):
-        """The learner of round r - 1 drives with the expert's share beta_r; returns the result."""
+        """The learner of round r - 1 drives with the expert's share beta_r in the training town
+        (and each extra town); returns the result, observations and episodes summed."""
         c = self.config
         beta = float(self.schedule(r))
         if not 0.0 <= beta <= 1.0:
             raise ValueError('the schedule gave an expert share of %r for round %d; it must be '
                              'in [0, 1]' % (beta, r))
-        result = self._timed(r, 'collect', collect, out=self.path(r, 'recording'),
-                             town=c['town'], observations=c['observations'],
-                             weathers=c['weathers'], vehicles=c['vehicles'], noise=c['noise'],
-                             recovery=c['recovery'], seed=c['seed'] * 1000 + r, jobs=self.jobs,
-                             frame_stride=self.frame_stride, episode_frames=c['episode_frames'],
-                             learner=self.checkpoint(r - 1), expert_share=beta,
-                             learner_sequence_interval=self.interval,
-                             learner_brake_threshold=c['brake_threshold'])
+        result = {'observations': 0, 'episodes': 0}
+        for k, (_, town, folder, observations) in enumerate(self.recordings(r)):
+            label = 'collect' if k == 0 else 'collect in %s' % town
+            part = self._timed(r, label, collect, out=folder, town=town,
+                               observations=observations, weathers=c['weathers'],
+                               vehicles=c['vehicles'], noise=c['noise'], recovery=c['recovery'],
+                               seed=c['seed'] * 1000 + r + 100 * k, jobs=self.jobs,
+                               frame_stride=self.frame_stride,
+                               episode_frames=c['episode_frames'],
+                               learner=self.checkpoint(r - 1), expert_share=beta,
+                               learner_sequence_interval=self.interval,
+                               learner_brake_threshold=c['brake_threshold'])
+            result['observations'] += part['observations']
+            result['episodes'] += part['episodes']
         result['expert_share'] = beta
         return result
 
     def aggregate(self, r):
         """The training recording and rounds 1..r as one recording of links."""
         sources = [('base', self.base_recording)] + [
-            ('r%d' % k, self.path(k, 'recording')) for k in range(1, r + 1)]
+            (prefix, folder) for k in range(1, r + 1) for prefix, _, folder, _ in
+            self.recordings(k)]
         return aggregate(sources, self.path(r, 'aggregate'))
 
     def prepare(self, r):
@@ -299,7 +324,8 @@ class Dagger:
             entry['observations'] = _observations(self.path(r, 'aggregate'))
             entry['recorded'] = collected['observations']
             entry['expert_share'] = collected['expert_share']
-            entry['learner_share'] = _learner_share(self.path(r, 'recording'))
+            entry['learner_share'] = _learner_share_of(
+                [folder for _, _, folder, _ in self.recordings(r)])
             entry['training'] = {k: trained[k] for k in ('epochs_completed', 'best_epoch',
                                                          'best_val_loss', 'train_items',
                                                          'val_items')}
@@ -324,6 +350,13 @@ def make_config(**overrides):
     for key in ('rounds', 'observations', 'epochs', 'runs', 'episode_frames'):
         if int(config[key]) < 1:
             raise ValueError('%s must be at least 1, got %r' % (key, config[key]))
+    config['extra_towns'] = [str(t) for t in config['extra_towns']]
+    towns = [str(config['town'])] + config['extra_towns']
+    if len(set(towns)) != len(towns):
+        raise ValueError('a town is named twice: %s' % ', '.join(towns))
+    if config['extra_towns'] and int(config['extra_observations']) < 1:
+        raise ValueError('extra_observations must be at least 1 with extra towns, got %r'
+                         % config['extra_observations'])
     for key in ('expert_share', 'share_decay'):
         if not 0.0 <= float(config[key]) <= 1.0:
             raise ValueError('%s must be in [0, 1], got %r' % (key, config[key]))
@@ -413,11 +446,14 @@ def report_markdown(report):
     lines = ['# DAgger: %d of %d round(s) in %s, evaluated in the unseen %s' % (
                  done, c['rounds'], c['town'], c['test_town']), '',
              'Each round the model drives %s (the expert taking over each step with probability '
-             'beta), %d frames are recorded and labelled by the expert, aggregated with all '
+             'beta), %d frames are recorded%s and labelled by the expert, aggregated with all '
              'earlier data, prepared as the training set was, and the model is fine-tuned for '
              '%d epoch(s) at learning rate %g. Evaluation: the default route, %d runs, %d '
              'vehicles, %s. Settings in report.json.' % (
-                 c['town'], c['observations'], c['epochs'], c['learning_rate'], c['runs'],
+                 c['town'], c['observations'],
+                 ' (and %d in each of %s)' % (c['extra_observations'], ', '.join(c['extra_towns']))
+                 if c.get('extra_towns') else '',
+                 c['epochs'], c['learning_rate'], c['runs'],
                  c['test_vehicles'], ', '.join(c['weathers'])), '']
     kinds = [k for k in MODELS if k in report['rounds'][0]]
     for kind in kinds:
