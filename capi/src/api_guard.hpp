@@ -97,8 +97,11 @@ void copy_string_out(const std::string& s, char* buf, size_t cap, size_t* needed
 // instead of running the job again.
 void copy_job_result_out(const std::string& s, char* buf, size_t cap, size_t* needed);
 const std::string& last_result();
-// At the start of a job that returns text: a failed job leaves no older text behind.
+// At the start of every job: a failed job leaves no older text behind.
 void clear_last_result();
+// A job that returns a result struct or a handle (collect, train, test_loss, evaluation) keeps its
+// result's JSON as the last result too: every job's result can be read one way.
+void keep_job_result(std::string json);
 
 // Writes a result struct into the caller's, which may be an older, shorter version of it (fields
 // are only ever appended): only the caller's struct_size bytes are written.

@@ -65,6 +65,10 @@ void clear_last_result() {
   g_last_result.clear();
 }
 
+void keep_job_result(std::string json) {
+  g_last_result = std::move(json);
+}
+
 const std::string& last_result() {
   return g_last_result;
 }

@@ -154,6 +154,7 @@ E2E_DEFINE_DEFAULT_PARAMS(e2e_collect_default_params, e2e_collect_params_t,
 E2E_API e2e_status_t e2e_collect_run(const e2e_collect_params_t* params,
                                      e2e_collect_result_t* out) {
   return api_call("e2e_collect_run", [&] {
+    e2e::capi::clear_last_result();
     const e2e_collect_params_t p =
         e2e::capi::read_params(params, default_collect_params(), "params");
     require_params(out, "out");
@@ -172,6 +173,7 @@ E2E_API e2e_status_t e2e_collect_run(const e2e_collect_params_t* params,
     v.elapsed_s = r.elapsed_s;
     v.observations_per_s = r.observations_per_s;
     write_sized(v, out);
+    e2e::capi::keep_job_result(e2e::data::campaign_result_json(r));
   });
 }
 

@@ -9,6 +9,7 @@
 #include "capi/src/api_guard.hpp"
 #include "capi/src/handle_registry.hpp"
 #include "capi/src/infraction_events.hpp"
+#include "core/eval/benchmark_json.hpp"
 #include "core/eval/route_benchmark.hpp"
 #include "core/eval/topdown_video.hpp"
 #include "core/eval/trajectory_plot.hpp"
@@ -99,6 +100,7 @@ E2E_DEFINE_DEFAULT_PARAMS(e2e_eval_default_params, e2e_eval_params_t, default_ev
 
 E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** out) {
   return api_call("e2e_eval_run", [&] {
+    e2e::capi::clear_last_result();
     const e2e_eval_params_t p = e2e::capi::read_params(params, default_eval_params(), "params");
     require_arg(out, "out");
     *out = nullptr;
@@ -122,7 +124,10 @@ E2E_API e2e_status_t e2e_eval_run(const e2e_eval_params_t* params, e2e_eval_t** 
     eval->result = e2e::eval::run_route_benchmark(
         config, *agent, e2e::capi::progress_bridge(p.progress, p.progress_user), video.get());
     eval->video_frames = video ? video->frames() : 0;
+    std::string json =
+        e2e::eval::benchmark_result_json(eval->result, video ? eval->video_frames : -1);
     *out = e2e::capi::adopt_handle(std::move(eval));
+    e2e::capi::keep_job_result(std::move(json));
   });
 }
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "capi/src/api_guard.hpp"
+#include "core/train/result_json.hpp"
 #include "core/train/test_loss.hpp"
 #include "core/train/trainer.hpp"
 #include "e2e/e2e.h"
@@ -57,6 +58,7 @@ E2E_DEFINE_DEFAULT_PARAMS(e2e_train_default_params, e2e_train_params_t, default_
 
 E2E_API e2e_status_t e2e_train_run(const e2e_train_params_t* params, e2e_train_result_t* out) {
   return api_call("e2e_train_run", [&] {
+    e2e::capi::clear_last_result();
     require_params(params, "params");
     require_params(out, "out");
     e2e_train_params_t p = default_train_params();
@@ -106,6 +108,7 @@ E2E_API e2e_status_t e2e_train_run(const e2e_train_params_t* params, e2e_train_r
     v.optimizer_s = r.optimizer_s;
     v.validation_s = r.validation_s;
     write_sized(v, out);
+    e2e::capi::keep_job_result(e2e::train::train_result_json(r));
   });
 }
 
@@ -116,6 +119,7 @@ E2E_API e2e_status_t e2e_test_loss_run(const char* checkpoint_path, const char* 
                                        const e2e_test_loss_params_t* params,
                                        e2e_test_loss_result_t* out) {
   return api_call("e2e_test_loss_run", [&] {
+    e2e::capi::clear_last_result();
     require_arg(checkpoint_path, "checkpoint_path");
     require_arg(set_dir, "set_dir");
     require_params(out, "out");
@@ -150,6 +154,7 @@ E2E_API e2e_status_t e2e_test_loss_run(const char* checkpoint_path, const char* 
     }
     v.items = r.items;
     write_sized(v, out);
+    e2e::capi::keep_job_result(e2e::train::test_loss_result_json(r));
   });
 }
 

@@ -19,6 +19,7 @@
 #include "core/base/file_read.hpp"
 #include "core/data/episode_collector.hpp"
 #include "core/data/episode_meta.hpp"
+#include "core/data/json_text.hpp"
 #include "core/data/recording_layout.hpp"
 
 namespace e2e::data {
@@ -274,6 +275,19 @@ CampaignResult run_campaign(const CampaignConfig& config, const ProgressFn& prog
     progress(p);
   }
   return result;
+}
+
+std::string campaign_result_json(const CampaignResult& r) {
+  return JsonObject()
+      .add("episodes", r.episodes)
+      .add("observations", r.observations)
+      .add("recorded_episodes", r.recorded_episodes)
+      .add("recorded_observations", r.recorded_observations)
+      .add("kept_episodes", r.kept_episodes)
+      .add("removed_temporaries", r.removed_temporaries)
+      .add("elapsed_s", r.elapsed_s)
+      .add("obs_per_s", r.observations_per_s)
+      .str();
 }
 
 }  // namespace e2e::data

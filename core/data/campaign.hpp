@@ -11,6 +11,7 @@
 // whose folder (with meta.json) exists are kept and not recorded again; temporary folders of
 // episodes that were in flight when the process died are deleted and those episodes recorded anew.
 #include <cstdint>
+#include <string>
 
 #include "core/base/progress.hpp"
 #include "core/data/campaign_config.hpp"
@@ -32,5 +33,10 @@ struct CampaignResult {
 // from the calling thread. Cancelling stops the workers at their next frame; episodes in flight
 // are removed and Error(kBadState, "cancelled") is thrown.
 CampaignResult run_campaign(const CampaignConfig& config, const ProgressFn& progress = {});
+
+// The result as JSON (the C ABI's last result, `./e2e collect --json`): episodes, observations,
+// recorded_episodes, recorded_observations, kept_episodes, removed_temporaries, elapsed_s,
+// obs_per_s.
+std::string campaign_result_json(const CampaignResult& r);
 
 }  // namespace e2e::data

@@ -16,6 +16,7 @@ import threading
 from . import _capi
 from ._handle import Handle
 from ._lib import load
+from ._result import last_result
 from .errors import check
 
 PAPER_WEATHERS = ('ClearNoon', 'CloudyNoon', 'ClearSunset', 'CloudySunset')
@@ -68,8 +69,7 @@ def _json_out(fn, *args, first_cap=1 << 16):
     buf = C.create_string_buffer(first_cap)
     status = fn(*args, buf, len(buf), C.byref(needed))
     if status == -4:  # E2E_ERR_BUFFER_TOO_SMALL: the job ran, its text is the last result
-        buf = C.create_string_buffer(needed.value)
-        status = load().e2e_last_result(buf, len(buf), C.byref(needed))
+        return last_result()
     check(status)
     return json.loads(buf.value.decode())
 
@@ -108,11 +108,7 @@ def collect(out, town='town1', observations=1000, weathers=PAPER_WEATHERS, vehic
     with _Cancellable(progress) as cancel:
         p.progress = cancel.callback
         check(lib.e2e_collect_run(C.byref(p), C.byref(r)))
-    return {'episodes': r.episodes, 'observations': r.observations,
-            'recorded_episodes': r.recorded_episodes,
-            'recorded_observations': r.recorded_observations,
-            'kept_episodes': r.kept_episodes, 'removed_temporaries': r.removed_temporaries,
-            'elapsed_s': r.elapsed_s, 'obs_per_s': r.observations_per_s}
+    return last_result()
 
 
 def stats(recording, skip_bad=False, check_images=False, steer_bins=20, threads=0):

@@ -11,62 +11,12 @@ import os
 from . import _capi
 from ._lib import load
 from .atomic import remove_stale_temporaries, write_text_atomic
+from ._result import last_result
 from .errors import check
 from .paper_tables import completion_table, failures_table
-from .world import INFRACTION_KINDS, ROUTES, SEVERITIES, event_dict, infraction_names
+from .world import ROUTES
 
 OUT_FILES = ('evaluation.json', 'report.md', 'trajectories.png', 'run1.mp4')
-
-
-def _run_dict(r, names, lib):
-    return {
-        'index': r.index, 'seed': r.seed, 'weather': r.weather.decode(),
-        'status': lib.e2e_episode_status_name(r.status).decode(),
-        'completed': bool(r.completed), 'route_completion': r.route_completion,
-        'route_length_m': r.route_length_m, 'duration_s': r.duration_s, 'steps': r.steps,
-        'failures': {s: getattr(r, s) for s in SEVERITIES},
-        'infractions': {names[k]: r.infractions[k] for k in range(INFRACTION_KINDS)},
-        'penalty': r.penalty, 'driving_score': r.driving_score,
-    }
-
-
-def _summary_dict(s, names):
-    return {
-        'runs': s.runs, 'completions': s.completions,
-        'route_completion_mean': s.route_completion_mean,
-        'route_completion_std': s.route_completion_std,
-        'failures_per_run': {k: getattr(s, k + '_mean') for k in SEVERITIES},
-        'failures_per_run_std': {k: getattr(s, k + '_std') for k in SEVERITIES},
-        'infractions_per_run': {names[k]: s.infractions_per_run[k]
-                                for k in range(INFRACTION_KINDS)},
-        'driving_score_mean': s.driving_score_mean,
-    }
-
-
-def _trajectory(lib, handle, index):
-    """Run `index`'s positions every 0.5 s as [[x, y], ...] (metres, centimetre precision)."""
-    needed = C.c_size_t()
-    check(lib.e2e_eval_get_trajectory(handle, index, None, 0, C.byref(needed)))
-    xy = (C.c_float * needed.value)()
-    check(lib.e2e_eval_get_trajectory(handle, index, xy, needed.value, C.byref(needed)))
-    return [[round(xy[k], 2), round(xy[k + 1], 2)] for k in range(0, needed.value, 2)]
-
-
-def _events(lib, handle, index):
-    """Run `index`'s infraction events as dicts (World.events()'s), in order."""
-    n = C.c_size_t()
-    check(lib.e2e_eval_get_events(handle, index, 0, None, 0, C.byref(n)))
-    if n.value == 0:
-        return []
-    buf = (_capi.InfractionEvent * n.value)()
-    check(lib.e2e_eval_get_events(handle, index, 0, buf, n.value, C.byref(n)))
-    out = []
-    for e in buf:
-        d = event_dict(lib, e)
-        for k, digits in (('time_s', 2), ('x', 2), ('y', 2), ('ego_speed_kmh', 1), ('impulse', 1)):
-            d[k] = round(d[k], digits)
-        out.append(d)
-    return out
 
 
 def agent_label(agent):
@@ -183,20 +133,9 @@ def evaluate(agent='autopilot', town='town2', route='default', runs=10, vehicles
         if video_tmp and os.path.exists(video_tmp):
             os.unlink(video_tmp)
     try:
-        names = infraction_names()
-        s = _capi.EvalSummary()
-        s.struct_size = C.sizeof(_capi.EvalSummary)
-        check(lib.e2e_eval_get_summary(out_handle, C.byref(s)))
-        result = {'runs': [], 'summary': _summary_dict(s, names)}
-        for i in range(s.runs):
-            r = _capi.EvalRunResult()
-            r.struct_size = C.sizeof(_capi.EvalRunResult)
-            check(lib.e2e_eval_get_run(out_handle, i, C.byref(r)))
-            result['runs'].append(_run_dict(r, names, lib))
-            result['runs'][-1]['trajectory'] = _trajectory(lib, out_handle, i)
-            result['runs'][-1]['events'] = _events(lib, out_handle, i)
-        if video:
-            result['video_frames'] = s.video_frames
+        # The whole result as the engine wrote it (core/eval/benchmark_json.cpp): the runs with
+        # their trajectories and events, the summary, and video_frames with a video.
+        result = last_result()
         if out is not None:
             check(lib.e2e_eval_draw_trajectories(
                 out_handle, os.path.join(out, 'trajectories.png').encode(), 0.0))

@@ -17,6 +17,7 @@ from . import _capi
 from ._lib import load
 from .atomic import save_figure_atomic
 from .data import _Cancellable, _struct
+from ._result import last_result
 from .errors import check
 
 
@@ -131,16 +132,11 @@ def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
         if callback.error is not None:
             raise callback.error
         check(status)
+    result = last_result()  # read before plot_history, which runs no job but calls the library
     if not os.path.exists(os.path.join(os.fspath(out), 'loss.png')):
         plot_history(out)  # a finished run resumed after its picture was removed
-    return {'epochs_completed': r.epochs_completed, 'epochs_run': r.epochs_run,
-            'best_epoch': r.best_epoch, 'best_val_loss': r.best_val_loss,
-            'stopped_early': bool(r.stopped_early), 'finished': bool(r.finished),
-            'resumed': bool(r.resumed), 'train_items': r.train_items, 'val_items': r.val_items,
-            'items_per_s': r.items_per_s, 'elapsed_s': r.elapsed_s,
-            'time_s': {k: getattr(r, k + '_s') for k in ('data', 'forward', 'backward',
-                                                          'optimizer', 'validation')},
-            'best': os.path.join(os.fspath(out), 'best.e2e'), 'history': read_history(out)}
+    result.update(best=os.path.join(os.fspath(out), 'best.e2e'), history=read_history(out))
+    return result
 
 
 def test_loss(checkpoint, data, split='all', batch=64, threads=0, reader_threads=0,
@@ -159,9 +155,7 @@ def test_loss(checkpoint, data, split='all', batch=64, threads=0, reader_threads
         p.progress = cancel.callback
         check(lib.e2e_test_loss_run(os.fspath(checkpoint).encode(), os.fspath(data).encode(),
                                     C.byref(p), C.byref(r)))
-    names = [r.output_names[i].value.decode() for i in range(r.outputs)]
-    return {'loss': r.loss, 'per_output': {n: r.per_output[i] for i, n in enumerate(names)},
-            'items': r.items, 'split': str(split)}
+    return last_result()
 
 
 class _CallableModule(types.ModuleType):

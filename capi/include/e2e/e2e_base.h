@@ -76,10 +76,15 @@ E2E_API const char* e2e_last_error(void);
 /* Every buffer a call fills (text, arrays of values or structs, pixels) follows one size-query
  * rule: the size it needs goes to its needed / n_out pointer (text counts its NUL); a NULL buffer
  * is a pure query (E2E_OK); a short one is E2E_ERR_BUFFER_TOO_SMALL and nothing is written to it. A
- * job that returns text (e2e_prepare_run, e2e_data_stats) does its work once whatever the buffer:
- * its text is also kept as this thread's last result, which e2e_last_result copies out (same
- * convention) until the next such job on this thread (a failed job leaves it empty), so a caller
- * whose buffer was short reads it there instead of running the job again. */
+ * job that returns text (e2e_prepare_run, e2e_data_stats) does its work once whatever the buffer.
+ *
+ * Every job returns its whole result one way: as JSON text kept as this thread's last result,
+ * which e2e_last_result copies out (same convention) until the next job on this thread (a failed
+ * job leaves it empty). The jobs: e2e_collect_run, e2e_prepare_run, e2e_data_stats,
+ * e2e_train_run, e2e_test_loss_run and e2e_eval_run (its {"runs", "summary"}, as `./e2e evaluate
+ * --json` prints it). The typed out-parameters (a result struct, an e2e_eval_t for the getters
+ * and drawing, a text buffer) carry the same figures; a caller whose text buffer was short reads
+ * the text there instead of running the job again. */
 E2E_API e2e_status_t e2e_last_result(char* buf, size_t cap, size_t* needed);
 
 E2E_API const char* e2e_version_string(void);
