@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/base/error.hpp"
 #include "core/data/json_text.hpp"
@@ -26,6 +27,19 @@ double parse_number(std::string_view field, const std::string& where) {
   const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
   if (ec != std::errc() || end != field.data() + field.size() || field.empty())
     fail(ErrorCode::kFormat, where + ": '" + std::string(field) + "' is not a number");
+  return v;
+}
+
+// The writer's integers (std::to_string, %d): read as integers, not through a double, whose
+// cast to int is undefined past INT_MAX (1e300, nan in a damaged file).
+int parse_integer(std::string_view field, const std::string& where, const char* what, int lo,
+                  int hi) {
+  int v = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (ec != std::errc() || end != field.data() + field.size() || field.empty() || v < lo || v > hi)
+    fail(ErrorCode::kFormat, where + ": " + what + " '" + std::string(field) +
+                                 "' is not an integer in " + std::to_string(lo) + ".." +
+                                 std::to_string(hi));
   return v;
 }
 
@@ -97,14 +111,14 @@ std::vector<EpochRow> parse_history(std::string_view text, const std::string& so
       fail(ErrorCode::kFormat, where + ": " + std::to_string(f.size()) + " fields, expected " +
                                    std::to_string(2 * o + 5));
     EpochRow r;
-    r.epoch = static_cast<int>(parse_number(f[0], where));
+    r.epoch = parse_integer(f[0], where, "epoch", 1, std::numeric_limits<int>::max());
     r.train_loss = parse_number(f[1], where);
     for (std::size_t k = 0; k < o; ++k) r.train_per_output.push_back(parse_number(f[2 + k], where));
     r.val_loss = parse_number(f[2 + o], where);
     for (std::size_t k = 0; k < o; ++k)
       r.val_per_output.push_back(parse_number(f[3 + o + k], where));
     r.seconds = parse_number(f[3 + 2 * o], where);
-    r.best = parse_number(f[4 + 2 * o], where) != 0;
+    r.best = parse_integer(f[4 + 2 * o], where, "best", 0, 1) != 0;
     rows.push_back(std::move(r));
   }
   return rows;

@@ -63,9 +63,11 @@ RunState parse_run_state(std::string_view text, const std::string& source) {
   s.model_name = j.at("model_name", source).as_string(source);
   for (const data::JsonValue& v : j.at("outputs", source).items)
     s.outputs.push_back(v.as_string(source));
-  s.epochs = static_cast<int>(j.at("epochs", source).as_int(source));
-  s.epochs_done = static_cast<int>(j.at("epochs_done", source).as_int(source));
-  s.best_epoch = static_cast<int>(j.at("best_epoch", source).as_int(source));
+  // Read into ints within their range: a cast would read 2^32 + 1 epochs as 1.
+  constexpr int kMax = std::numeric_limits<int>::max();
+  s.epochs = j.at("epochs", source).as_int_in(source + " epochs", 0, kMax);
+  s.epochs_done = j.at("epochs_done", source).as_int_in(source + " epochs_done", 0, kMax);
+  s.best_epoch = j.at("best_epoch", source).as_int_in(source + " best_epoch", 0, kMax);
   const data::JsonValue& best = j.at("best_val_loss", source);
   // null: not finite (a diverged first epoch); any finite loss is better.
   s.best_val_loss = best.kind == data::JsonValue::Kind::kNull
@@ -75,7 +77,9 @@ RunState parse_run_state(std::string_view text, const std::string& source) {
   s.stopped_early = j.at("stopped_early", source).boolean;
   s.train_items = j.at("train_items", source).as_int(source);
   s.val_items = j.at("val_items", source).as_int(source);
-  s.threads = static_cast<int>(j.at("threads", source).as_int(source));
+  if (s.train_items < 0 || s.val_items < 0)
+    fail(ErrorCode::kFormat, source + ": negative train_items or val_items");
+  s.threads = j.at("threads", source).as_int_in(source + " threads", 0, kMax);
   if (s.epochs_done < 0 || s.best_epoch < 0 || s.best_epoch > s.epochs_done ||
       (s.epochs_done > 0 && s.best_epoch == 0))
     fail(ErrorCode::kFormat, source + ": inconsistent epochs_done " +

@@ -25,7 +25,12 @@ add_library(e2e_fuzz_data_readers STATIC
   ${CMAKE_SOURCE_DIR}/core/data/training_index.cpp ${CMAKE_SOURCE_DIR}/core/data/training_set.cpp)
 target_link_libraries(e2e_fuzz_data_readers PUBLIC e2e_base Eigen3::Eigen opencv_core opencv_imgproc
                                                    OpenMP::OpenMP_CXX)
-foreach(lib e2e_fuzz_nn_io e2e_fuzz_data_readers)
+# A run's state (train.json, history.csv) is read by these two files and the JSON parser.
+add_library(e2e_fuzz_train_readers STATIC ${CMAKE_SOURCE_DIR}/core/train/run_state.cpp
+                                          ${CMAKE_SOURCE_DIR}/core/train/history_csv.cpp
+                                          ${CMAKE_SOURCE_DIR}/core/data/json_text.cpp)
+target_link_libraries(e2e_fuzz_train_readers PUBLIC e2e_base)
+foreach(lib e2e_fuzz_nn_io e2e_fuzz_data_readers e2e_fuzz_train_readers)
   target_compile_options(${lib} PRIVATE ${E2E_WARNINGS} ${E2E_FUZZ_LIB_FLAGS})
 endforeach()
 
@@ -47,6 +52,7 @@ e2e_fuzz_target(fuzz_dataset e2e_fuzz_data_readers)
 e2e_fuzz_target(fuzz_set_json e2e_fuzz_data_readers)
 e2e_fuzz_target(fuzz_checkpoint e2e_nn)
 e2e_fuzz_target(fuzz_npz_weights e2e_nn)
+e2e_fuzz_target(fuzz_run_state e2e_fuzz_train_readers)
 
 # Writes the seeds of the checkpoint and npz_weights targets with the project's own writers
 # (encode_checkpoint, encode_npz_weights) from the models in nn_fuzz_models.hpp:

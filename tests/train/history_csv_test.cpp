@@ -66,6 +66,53 @@ TEST(HistoryCsv, MalformedFilesAreErrorsNamingTheLine) {
   }
 }
 
+// A damaged history's epoch numbers and best flags are integers in range, not doubles cast to int
+// (1e300 or nan there was undefined behaviour).
+TEST(HistoryCsv, EpochAndBestAreIntegersInRange) {
+  const std::string head = history_header(kOutputs) + "\n";
+  const std::string losses = ",0.1,0.1,0.1,0.1,0.2,0.2,0.2,0.2,12.5,";
+  EXPECT_EQ(parse_history(head + "3" + losses + "1\n", "h.csv", kOutputs).at(0).epoch, 3);
+  for (const std::string& bad :
+       {"1e300" + losses + "1", "nan" + losses + "0", "0" + losses + "1", "-2" + losses + "0",
+        "2.5" + losses + "1", "4294967297" + losses + "1", "1" + losses + "nan", "1" + losses + "2",
+        "1" + losses + "0.5"}) {
+    try {
+      parse_history(head + bad + "\n", "h.csv", kOutputs);
+      FAIL() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kFormat);
+      EXPECT_NE(std::string(e.what()).find("h.csv:2: "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is not an integer"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Counts are read within an int's range: 2^32 + 1 epochs is not 1, nor are items negative.
+TEST(RunState, CountsOutOfRangeAreFormatErrors) {
+  RunState s;
+  s.model_name = "cnn";
+  s.outputs = kOutputs;
+  s.epochs = 10;
+  const std::string good = encode_run_state(s);
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"\"epochs\": 10", "\"epochs\": 4294967297"},
+           {"\"epochs_done\": 0", "\"epochs_done\": -1"},
+           {"\"best_epoch\": 0", "\"best_epoch\": 2147483648"},
+           {"\"threads\": 0", "\"threads\": -4"},
+           {"\"train_items\": 0", "\"train_items\": -5"}}) {
+    std::string text = good;
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+    try {
+      parse_run_state(text, "train.json");
+      FAIL() << to;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kFormat);
+      EXPECT_NE(std::string(e.what()).find("train.json"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(RunState, RoundTripsAndNamesTheFirstDifference) {
   RunState s;
   s.identity = {{"batch", "32"}, {"model", "model cnn\nimage 180x300x3\n"}};
