@@ -28,7 +28,8 @@ void note(BadDataReport& report, const std::string& message) {
 // the row when skipping.
 void read_log(EpisodeRecord& ep, const RecordingOptions& options, BadDataReport& report) {
   const std::string path = ep.dir + "/" + std::string(kLogFile);
-  if (!fs::exists(path)) fail(ErrorCode::kIo, path + ": missing log.csv");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail(ErrorCode::kIo, path + ": missing log.csv");
   const std::string text = read_file(path);
   std::size_t pos = 0, line_number = 0;
   bool header = true;
@@ -133,11 +134,18 @@ std::vector<EpisodeRecord> load_recording(const std::string& dir, const Recordin
                                           BadDataReport& report) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) fail(ErrorCode::kIo, dir + ": no such recording folder");
+  // The error_code forms: a folder that cannot be read (permissions, an entry removed while it
+  // is listed) is an Error naming it, not a std::filesystem_error past every e2e handler.
   std::vector<std::string> names;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (e.is_directory() && !name.starts_with(".")) names.push_back(name);
+  fs::directory_iterator it(dir, ec), end;
+  if (ec) fail(ErrorCode::kIo, dir + ": cannot list the recording folder: " + ec.message());
+  for (; it != end; it.increment(ec)) {
+    if (ec) break;
+    const std::string name = it->path().filename().string();
+    std::error_code type_ec;
+    if (it->is_directory(type_ec) && !name.starts_with(".")) names.push_back(name);
   }
+  if (ec) fail(ErrorCode::kIo, dir + ": cannot list the recording folder: " + ec.message());
   std::sort(names.begin(), names.end());
   std::vector<EpisodeRecord> out;
   for (const std::string& name : names) {

@@ -1,6 +1,7 @@
 // Bad data in a recording: each kind is an error naming the file (and the log line), and with
 // skip_bad it is counted and left out.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -67,6 +68,25 @@ TEST(BadData, MissingMetaJsonNamesTheFile) {
   EXPECT_NE(e.find(dir + "/ep00001/meta.json: missing meta.json"), std::string::npos) << e;
   const BadDataReport r = skipped(dir);
   EXPECT_EQ(r.skipped_episodes, 1);
+}
+
+// A recording folder that cannot be listed is an Error naming it (std::filesystem_error got past
+// every e2e handler before). Permissions do not stop root, so the test needs another user.
+TEST(BadData, AnUnreadableRecordingFolderIsAnIoErrorNamingIt) {
+  if (geteuid() == 0) GTEST_SKIP() << "running as root: a folder's permissions do not stop it";
+  const std::string dir = small_recording();
+  fs::permissions(dir, fs::perms::owner_exec, fs::perm_options::replace);  // no read: no listing
+  std::string e;
+  try {
+    RecordingOptions o;
+    BadDataReport r;
+    load_recording(dir, o, r);
+  } catch (const Error& err) {
+    EXPECT_EQ(err.code(), ErrorCode::kIo);
+    e = err.what();
+  }
+  fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace);
+  EXPECT_NE(e.find(dir + ": cannot list the recording folder"), std::string::npos) << e;
 }
 
 TEST(BadData, MalformedRowNamesFileAndLine) {
