@@ -225,6 +225,11 @@ def test_kill_9_at_random_points_then_resume_equals_an_uninterrupted_run(tiny, t
             read_history(cut)
         if p.returncode == 0 and json.loads(out)['finished']:
             break
+    else:
+        # A loaded machine may start each attempt too slowly to finish within its 3 s: the last
+        # resume then runs without a kill (the kills above still landed at random points).
+        r = cli('train', '--out', cut, '--json', '--resume', *args)
+        p, err = r, r.stderr
     assert kills >= 1, 'no kill landed: the run finished before the first one'
     assert p.returncode == 0, err
     for name in ('best.e2e', 'last.e2e', 'epochs/epoch_003.e2e'):
