@@ -188,6 +188,21 @@ TEST(ModelDriver, SingleFrameModelUsesTheCurrentFrameOnly) {
   EXPECT_EQ(driver.last_sequence(), (std::vector<std::int64_t>{2}));
 }
 
+// The first prediction of a fresh driver of the spec's model (fixed weights), the light at the
+// given state and distance to its stop line: what the red-light input changes.
+std::array<float, 3> first_prediction(const std::string& spec, world::LightState light,
+                                      double distance) {
+  nn::ModelOptions o;
+  o.seed = 3;
+  o.threads = 1;
+  ModelDriver driver(std::make_unique<nn::Model>(nn::resolve_model_spec(spec), o));
+  world::Measurements m = measurements(1);
+  m.light = light;
+  m.light_distance_m = distance;
+  driver.drive(frame(driver.frame_bytes(), 1), m);
+  return driver.last_prediction();
+}
+
 // The red-light input within the spec's horizon only, as the trainer gave it (model_inputs.hpp).
 TEST(ModelDriver, RedLightCountsWithinTheSpecsHorizonOnly) {
   EXPECT_TRUE(nn::red_light_input(true, 30, 0));  // no horizon: any red on the route
@@ -200,15 +215,7 @@ TEST(ModelDriver, RedLightCountsWithinTheSpecsHorizonOnly) {
                                .replace(std::string(kTinySequenceModel).find("sequence 5"), 10,
                                         "sequence 5\nred_light_horizon 12");
   auto predict = [&](world::LightState light, double distance) {
-    nn::ModelOptions o;
-    o.seed = 3;
-    o.threads = 1;
-    ModelDriver driver(std::make_unique<nn::Model>(nn::resolve_model_spec(spec), o));
-    world::Measurements m = measurements(1);
-    m.light = light;
-    m.light_distance_m = distance;
-    driver.drive(frame(driver.frame_bytes(), 1), m);
-    return driver.last_prediction();
+    return first_prediction(spec, light, distance);
   };
   const auto none = predict(world::LightState::kNone, -1);
   EXPECT_EQ(predict(world::LightState::kRed, 30), none);    // beyond the horizon: not red
@@ -231,15 +238,7 @@ TEST(ModelDriver, NotGreenLightInputMarksYellowAsRed) {
                                         "sequence 5\nred_light_horizon 12\nlight_input not_green");
   ASSERT_EQ(nn::resolve_model_spec(spec).light_input, nn::LightInput::kNotGreen);
   auto predict = [&](world::LightState light, double distance) {
-    nn::ModelOptions o;
-    o.seed = 3;
-    o.threads = 1;
-    ModelDriver driver(std::make_unique<nn::Model>(nn::resolve_model_spec(spec), o));
-    world::Measurements m = measurements(1);
-    m.light = light;
-    m.light_distance_m = distance;
-    driver.drive(frame(driver.frame_bytes(), 1), m);
-    return driver.last_prediction();
+    return first_prediction(spec, light, distance);
   };
   const auto none = predict(world::LightState::kNone, -1);
   const auto red = predict(world::LightState::kRed, 8);

@@ -147,23 +147,30 @@ TEST(BatchReader, SharedFramesHoldEachDistinctFrameOnce) {
   EXPECT_EQ(b.epoch, 1);
 }
 
-// The red-light input is on for a red light within the set's horizon only (12 m by default).
-TEST(BatchReader, RedLightInputFollowsTheSetsHorizon) {
-  const auto set = load_training_set(prepared_set());
-  ASSERT_EQ(set->red_light_horizon_m, 12.0);
+// The set's training samples in one unshuffled batch, with each sample's log row (in order).
+std::pair<Batch, std::vector<const LogRow*>> whole_train_split(
+    const std::shared_ptr<const TrainingSet>& set) {
   BatchReaderOptions o;
   o.batch_size = 4096;  // the whole split in one batch
   o.shuffle = false;
   BatchReader reader(set, o);
-  std::vector<const IndexItem*> train;
+  std::vector<const LogRow*> rows;
   for (const IndexItem& it : set->samples)
-    if (it.train) train.push_back(&it);
+    if (it.train)
+      rows.push_back(&set->episodes[static_cast<std::size_t>(it.episode)].rows[it.rows[0]]);
   Batch b;
   reader.next(b);
+  return {std::move(b), std::move(rows)};
+}
+
+// The red-light input is on for a red light within the set's horizon only (12 m by default).
+TEST(BatchReader, RedLightInputFollowsTheSetsHorizon) {
+  const auto set = load_training_set(prepared_set());
+  ASSERT_EQ(set->red_light_horizon_m, 12.0);
+  const auto [b, rows] = whole_train_split(set);
   int on = 0, red_beyond = 0;
   for (int i = 0; i < b.count; ++i) {
-    const IndexItem& it = *train[static_cast<std::size_t>(i)];
-    const LogRow& row = set->episodes[static_cast<std::size_t>(it.episode)].rows[it.rows[0]];
+    const LogRow& row = *rows[static_cast<std::size_t>(i)];
     const bool want = row.traffic_light == 3 && row.light_distance_m <= 12.0;
     EXPECT_EQ(b.measurements[static_cast<std::size_t>(i) * 3 + 2], want ? 1.0f : 0.0f) << i;
     on += want ? 1 : 0;
@@ -177,19 +184,10 @@ TEST(BatchReader, RedLightInputFollowsTheSetsHorizon) {
 TEST(BatchReader, NotGreenLightInputMarksYellowWithinTheHorizon) {
   const auto set = load_training_set(prepared_set(nn::LightInput::kNotGreen));
   ASSERT_EQ(set->light_input, nn::LightInput::kNotGreen);
-  BatchReaderOptions o;
-  o.batch_size = 4096;
-  o.shuffle = false;
-  BatchReader reader(set, o);
-  std::vector<const IndexItem*> train;
-  for (const IndexItem& it : set->samples)
-    if (it.train) train.push_back(&it);
-  Batch b;
-  reader.next(b);
+  const auto [b, rows] = whole_train_split(set);
   int yellow_on = 0, green_near = 0;
   for (int i = 0; i < b.count; ++i) {
-    const IndexItem& it = *train[static_cast<std::size_t>(i)];
-    const LogRow& row = set->episodes[static_cast<std::size_t>(it.episode)].rows[it.rows[0]];
+    const LogRow& row = *rows[static_cast<std::size_t>(i)];
     const bool near = row.light_distance_m >= 0 && row.light_distance_m <= 12.0;
     const bool want = (row.traffic_light == 3 || row.traffic_light == 2) && near;
     EXPECT_EQ(b.measurements[static_cast<std::size_t>(i) * 3 + 2], want ? 1.0f : 0.0f) << i;
