@@ -317,3 +317,5 @@ def test_expert_signals_script_reads_a_recording(recording):
     s = json.loads(r.stdout)
     assert s['frames'] == 80 and s['light_distance_logged']
     assert 0 <= s['stopping_over_threshold_share'] <= 1 and s['horizon_m'] == 12
+    assert s['within_horizon']['red']['frames'] == s['red_within_horizon_frames']
+    assert set(s['within_horizon']) == {'yellow', 'red'}

@@ -5,7 +5,9 @@
 Prints JSON:
 - red frames (traffic_light red), those within the horizon of the stop line (the red-light input
   of a set prepared with that horizon, when the log has light_distance_m), and of each the share
-  the expert drives through at more than 5 km/h;
+  the expert drives through at more than 5 km/h; within the horizon, for red and for yellow
+  lights (what `prepare --light-input not_green` marks too), the frames and the shares moving,
+  braking above the threshold and under throttle (> 0.1);
 - braking frames (brake > 0) and the share above the model driver's threshold;
 - stopping frames: the braking frames of every run of braking that ends at a standstill
   (< 1 km/h), and the standstill frames held with the brake, with the share above the threshold;
@@ -22,7 +24,8 @@ import os
 
 
 def _episodes(recording):
-    for log in sorted(glob.glob(os.path.join(recording, 'ep*', 'log.csv'))):
+    # Every episode folder, also the prefixed links of an aggregated recording (town1_ep00000).
+    for log in sorted(glob.glob(os.path.join(recording, '*', 'log.csv'))):
         with open(log, newline='') as f:
             yield list(csv.DictReader(f))
 
@@ -39,6 +42,7 @@ def expert_signals(recording, horizon=12.0, threshold=0.4):
     braking = braking_over = stopping = stopping_over = 0
     decels, jerks = [], []
     per_hlc = {h: [0, 0] for h in ('1', '2', '3')}  # frames, hard turns
+    within = {s: [0, 0, 0, 0] for s in ('2', '3')}  # yellow, red: frames, moving, brake, throttle
     has_distance = True
     for rows in _episodes(recording):
         frames += len(rows)
@@ -52,6 +56,12 @@ def expert_signals(recording, horizon=12.0, threshold=0.4):
                 per_hlc[r['hlc']][0] += 1
                 per_hlc[r['hlc']][1] += steer < -0.4 if r['hlc'] == '1' else steer > 0.4 \
                     if r['hlc'] == '2' else abs(steer) > 0.4
+            if r['traffic_light'] in within and 0 <= float(r.get('light_distance_m', -1)) <= horizon:
+                w = within[r['traffic_light']]
+                w[0] += 1
+                w[1] += speed[i] > 5 / 3.6
+                w[2] += brake[i] > threshold
+                w[3] += float(r['throttle']) > 0.1
             if r['traffic_light'] == '3':
                 red += 1
                 red_moving += speed[i] > 5 / 3.6
@@ -90,6 +100,11 @@ def expert_signals(recording, horizon=12.0, threshold=0.4):
         'light_distance_logged': has_distance, 'horizon_m': horizon,
         'red_within_horizon_frames': near,
         'red_within_horizon_moving_share': share(near_moving, near),
+        'within_horizon': {name: {'frames': within[s][0],
+                                  'moving_share': share(within[s][1], within[s][0]),
+                                  'brake_over_threshold_share': share(within[s][2], within[s][0]),
+                                  'throttle_share': share(within[s][3], within[s][0])}
+                           for s, name in (('2', 'yellow'), ('3', 'red'))},
         'braking_frames': braking, 'braking_over_threshold_share': share(braking_over, braking),
         'stopping_frames': stopping,
         'stopping_over_threshold_share': share(stopping_over, stopping),

@@ -62,11 +62,10 @@ std::shared_ptr<TrainingSet> load_training_set(const std::string& set_dir, bool 
     set->red_light_horizon_m = h;
   }
   if (json.has("light_input")) {
-    const std::string l = json.at("light_input", set_path).as_string(set_path + " light_input");
-    if (l != "red" && l != "not_green")
-      fail(ErrorCode::kFormat, set_path + " light_input: expected \"red\" or \"not_green\", got " +
-                                   json.at("light_input", set_path).text);
-    set->light_input = l == "red" ? nn::LightInput::kRed : nn::LightInput::kNotGreen;
+    const JsonValue& l = json.at("light_input", set_path);
+    if (!nn::parse_light_input(l.as_string(set_path + " light_input"), set->light_input))
+      fail(ErrorCode::kFormat,
+           set_path + " light_input: expected \"red\" or \"not_green\", got " + l.text);
   }
   RecordingOptions ro;
   ro.skip_bad = skip_bad;

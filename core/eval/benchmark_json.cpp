@@ -20,7 +20,9 @@ double rounded(double v, double per_unit) {
   return std::round(v * per_unit) / per_unit;
 }
 
-std::string failures_json(int minor, int moderate, int severe, int catastrophic) {
+// {"minor", "moderate", "severe", "catastrophic"}: a run's counts or the summary's means or stds.
+template <typename T>
+std::string by_severity(T minor, T moderate, T severe, T catastrophic) {
   return JsonObject()
       .add("minor", minor)
       .add("moderate", moderate)
@@ -85,8 +87,8 @@ std::string run_json(const RunResult& r) {
       .add("route_length_m", r.route_length_m)
       .add("duration_s", r.duration_s)
       .add("steps", static_cast<std::uint64_t>(r.steps))
-      .add_raw("failures", failures_json(r.failures.minor, r.failures.moderate, r.failures.severe,
-                                         r.failures.catastrophic))
+      .add_raw("failures", by_severity(r.failures.minor, r.failures.moderate, r.failures.severe,
+                                       r.failures.catastrophic))
       .add_raw("infractions", infractions_json(r.infractions))
       .add("penalty", r.penalty)
       .add("driving_score", r.driving_score)
@@ -96,25 +98,15 @@ std::string run_json(const RunResult& r) {
 }
 
 std::string summary_json(const BenchmarkSummary& s) {
-  const std::string means = JsonObject()
-                                .add("minor", s.minor.mean)
-                                .add("moderate", s.moderate.mean)
-                                .add("severe", s.severe.mean)
-                                .add("catastrophic", s.catastrophic.mean)
-                                .str();
-  const std::string stds = JsonObject()
-                               .add("minor", s.minor.std)
-                               .add("moderate", s.moderate.std)
-                               .add("severe", s.severe.std)
-                               .add("catastrophic", s.catastrophic.std)
-                               .str();
   return JsonObject()
       .add("runs", s.runs)
       .add("completions", s.completions)
       .add("route_completion_mean", s.route_completion.mean)
       .add("route_completion_std", s.route_completion.std)
-      .add_raw("failures_per_run", means)
-      .add_raw("failures_per_run_std", stds)
+      .add_raw("failures_per_run",
+               by_severity(s.minor.mean, s.moderate.mean, s.severe.mean, s.catastrophic.mean))
+      .add_raw("failures_per_run_std",
+               by_severity(s.minor.std, s.moderate.std, s.severe.std, s.catastrophic.std))
       .add_raw("infractions_per_run", infractions_json(s.infractions_per_run))
       .add("driving_score_mean", s.driving_score_mean)
       .str();

@@ -132,7 +132,7 @@ def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
         if callback.error is not None:
             raise callback.error
         check(status)
-    result = last_result()  # read before plot_history, which runs no job but calls the library
+    result = last_result()
     if not os.path.exists(os.path.join(os.fspath(out), 'loss.png')):
         plot_history(out)  # a finished run resumed after its picture was removed
     result.update(best=os.path.join(os.fspath(out), 'best.e2e'), history=read_history(out))

@@ -1,6 +1,7 @@
 // Bad data in a recording: each kind is an error naming the file (and the log line), and with
 // skip_bad it is counted and left out.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -71,22 +72,32 @@ TEST(BadData, MissingMetaJsonNamesTheFile) {
 }
 
 // A recording folder that cannot be listed is an Error naming it (std::filesystem_error got past
-// every e2e handler before). Permissions do not stop root, so the test needs another user.
+// every e2e handler before). The folder is made unlistable by the process's open-file limit
+// (opendir needs a descriptor), which stops root too, unlike the folder's permissions: the soft
+// limit is lowered to the lowest free descriptor for the call and put back after it.
 TEST(BadData, AnUnreadableRecordingFolderIsAnIoErrorNamingIt) {
-  if (geteuid() == 0) GTEST_SKIP() << "running as root: a folder's permissions do not stop it";
   const std::string dir = small_recording();
-  fs::permissions(dir, fs::perms::owner_exec, fs::perm_options::replace);  // no read: no listing
+  rlimit before{};
+  ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &before), 0);
+  const int lowest_free = dup(0);
+  ASSERT_GE(lowest_free, 0);
+  close(lowest_free);
+  rlimit none_left = before;
+  none_left.rlim_cur = static_cast<rlim_t>(lowest_free);
+  ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &none_left), 0);
   std::string e;
   try {
     RecordingOptions o;
     BadDataReport r;
     load_recording(dir, o, r);
   } catch (const Error& err) {
-    EXPECT_EQ(err.code(), ErrorCode::kIo);
-    e = err.what();
+    e = std::string(err.what()) + (err.code() == ErrorCode::kIo ? "" : " (not kIo)");
+  } catch (...) {
+    e = "another exception than e2e::Error";
   }
-  fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace);
+  ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &before), 0);
   EXPECT_NE(e.find(dir + ": cannot list the recording folder"), std::string::npos) << e;
+  EXPECT_EQ(e.find("(not kIo)"), std::string::npos) << e;
 }
 
 TEST(BadData, MalformedRowNamesFileAndLine) {

@@ -4,6 +4,7 @@
 // right, straight]. The trainer (from recorded rows) and the model driver (from the live world)
 // both build them here, so what a model learns on is what it is given when it drives.
 #include <cstdint>
+#include <string_view>
 
 namespace e2e::nn {
 
@@ -30,6 +31,13 @@ inline bool red_light_input(bool red, double distance_m, double horizon_m) {
 enum class LightInput { kRed = 0, kNotGreen = 1 };
 inline constexpr const char* light_input_name(LightInput l) {
   return l == LightInput::kNotGreen ? "not_green" : "red";
+}
+// The choice from its name ("red", "not_green"), as set.json and a model spec write it; false for
+// another text.
+inline bool parse_light_input(std::string_view name, LightInput& out) {
+  if (name != "red" && name != "not_green") return false;
+  out = name == "red" ? LightInput::kRed : LightInput::kNotGreen;
+  return true;
 }
 // The light state as recorded (log.csv traffic_light: 0 none, 1 green, 2 yellow, 3 red) and the
 // choice: whether the input counts it, before the horizon.

@@ -253,9 +253,8 @@ ModelSpec parse_model_spec(std::string_view text) {
       have_horizon = true;
     } else if (op == "light_input") {
       if (have_light_input) p.error("light_input is given twice");
-      if (w.size() != 2 || (w[1] != "red" && w[1] != "not_green"))
+      if (w.size() != 2 || !parse_light_input(w[1], s.light_input))
         p.error("light_input takes red or not_green");
-      s.light_input = w[1] == "red" ? LightInput::kRed : LightInput::kNotGreen;
       have_light_input = true;
     } else if (op == "output") {
       if (w.size() < 2) p.error("output needs one or more names");
