@@ -76,6 +76,12 @@ TEST(BadData, MissingMetaJsonNamesTheFile) {
 // (opendir needs a descriptor), which stops root too, unlike the folder's permissions: the soft
 // limit is lowered to the lowest free descriptor for the call and put back after it.
 TEST(BadData, AnUnreadableRecordingFolderIsAnIoErrorNamingIt) {
+#ifdef __SANITIZE_ADDRESS__
+  // The sanitizer build (ASan with UBSan): UBSan's check of the Error's construction opens a
+  // pipe to test that the object's memory is readable, and with no descriptor free it reports
+  // the valid object as having an invalid vptr and stops the process. The Release stage runs it.
+  GTEST_SKIP() << "needs every file descriptor, which UBSan's own checks take";
+#endif
   const std::string dir = small_recording();
   rlimit before{};
   ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &before), 0);

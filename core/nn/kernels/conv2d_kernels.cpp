@@ -68,29 +68,41 @@ void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw
   const std::ptrdiff_t in_row = static_cast<std::ptrdiff_t>(g.in_w) * g.in_c;
   const std::ptrdiff_t pixel_step = static_cast<std::ptrdiff_t>(g.stride_w) * g.in_c;
   T* dy_t = scratch;  // dy transposed, [oc][pixels], for the input gradient
-  for (int oy = 0; oy < oh; ++oy) {
-    T* row = dy + static_cast<std::size_t>(oy) * ow * oc;
-    const T* y_row = y != nullptr ? y + static_cast<std::size_t>(oy) * ow * oc : nullptr;
-    // The ReLU's mask and the bias gradient, and dy transposed when dx is wanted.
-    for (int ox = 0; ox < ow; ++ox)
-      for (int o = 0; o < oc; ++o) {
-        const std::size_t i = static_cast<std::size_t>(ox) * oc + o;
-        const T v = y_row == nullptr || y_row[i] > T(0) ? row[i] : T(0);
-        row[i] = v;
-        db[o] += v;
-      }
-    if (dx != nullptr)
-      for (int o = 0; o < oc; ++o)
-        for (int ox = 0; ox < ow; ++ox)
-          dy_t[static_cast<std::size_t>(o) * pixels + oy * ow + ox] = row[ox * oc + o];
-    // dw[o][k] += sum_p dy[p][o] * patch[p][k], one output row and kernel row at a time, with
-    // dy read column-major as A and B the input itself: pixel rows stride_w * in_c apart
-    // (overlapping, which reading allows). The row of dy is still in L1.
+  // The weight gradient takes the output rows in groups of about 128 pixels (one row where rows
+  // are longer): the deeper layers' rows are 5 to 34 pixels long, and a product per row loaded
+  // and stored dw's block every few pixels (grouped, conv3 to conv5's weight gradients ran 1.3
+  // to 1.8x faster; grouping conv2's 72-pixel rows made it slower, its input row no longer
+  // staying in L1 across the product's column blocks).
+  const int group = std::max(1, 128 / ow);
+  for (int oy0 = 0; oy0 < oh; oy0 += group) {
+    const int rows = std::min(group, oh - oy0);
+    for (int oy = oy0; oy < oy0 + rows; ++oy) {
+      T* row = dy + static_cast<std::size_t>(oy) * ow * oc;
+      const T* y_row = y != nullptr ? y + static_cast<std::size_t>(oy) * ow * oc : nullptr;
+      // The ReLU's mask and the bias gradient, and dy transposed when dx is wanted.
+      for (int ox = 0; ox < ow; ++ox)
+        for (int o = 0; o < oc; ++o) {
+          const std::size_t i = static_cast<std::size_t>(ox) * oc + o;
+          const T v = y_row == nullptr || y_row[i] > T(0) ? row[i] : T(0);
+          row[i] = v;
+          db[o] += v;
+        }
+      if (dx != nullptr)
+        for (int o = 0; o < oc; ++o)
+          for (int ox = 0; ox < ow; ++ox)
+            dy_t[static_cast<std::size_t>(o) * pixels + oy * ow + ox] = row[ox * oc + o];
+    }
+    // dw[o][k] += sum_p dy[p][o] * patch[p][k] over the group's pixels, one kernel row at a time:
+    // dy read column-major as A (still in L1) and B the input itself, pixel rows stride_w * in_c
+    // apart (overlapping, which reading allows), one segment per output row.
     for (int kh = 0; kh < g.kernel_h; ++kh) {
       GemmArgs<T> wg;
-      wg.m = oc, wg.n = run, wg.k = ow;
-      wg.a = row, wg.lda = oc, wg.a_col_major = true;
-      wg.b = x + (oy * g.stride_h + kh) * in_row, wg.ldb = pixel_step;
+      wg.m = oc, wg.n = run, wg.k = rows * ow;
+      wg.a = dy + static_cast<std::size_t>(oy0) * ow * oc, wg.lda = oc, wg.a_col_major = true;
+      wg.segment_depth = ow;
+      wg.a_segment_stride = static_cast<std::ptrdiff_t>(ow) * oc;
+      wg.b = x + (oy0 * g.stride_h + kh) * in_row, wg.ldb = pixel_step;
+      wg.b_segment_stride = g.stride_h * in_row;
       wg.c = dw + kh * run, wg.ldc = ks;
       wg.accumulate = true;
       gemm(wg);
