@@ -63,11 +63,13 @@ struct ConvRun {
   }
 };
 
+// The last geometry's 70 output rows of 2 pixels make the weight gradient's groups of output
+// rows (about 128 pixels each) one of 64 rows and one of 6.
 TEST(Conv2dKernels, BackwardMatchesCentralDifferences) {
   for (const ConvGeometry geo :
        {ConvGeometry{7, 9, 3, 4, 3, 2, 2, 1}, ConvGeometry{6, 6, 5, 18, 3, 3, 1, 1},
         ConvGeometry{9, 11, 2, 3, 5, 5, 2, 2}, ConvGeometry{8, 9, 12, 5, 3, 3, 2, 2},
-        ConvGeometry{5, 6, 20, 17, 2, 2, 1, 1}}) {
+        ConvGeometry{5, 6, 20, 17, 2, 2, 1, 1}, ConvGeometry{72, 4, 2, 3, 3, 3, 1, 1}}) {
     ConvRun<double> run(geo);
     std::vector<double> x = random_vector(geo.in_size(), 1);
     std::vector<double> w = random_vector(static_cast<std::size_t>(geo.out_c) * geo.patch(), 2);
