@@ -70,9 +70,9 @@ void conv2d_backward(const ConvGeometry& g, const T* x, const T* y, T* dy, T* dw
   T* dy_t = scratch;  // dy transposed, [oc][pixels], for the input gradient
   // The weight gradient takes the output rows in groups of about 128 pixels (one row where rows
   // are longer): the deeper layers' rows are 5 to 34 pixels long, and a product per row loaded
-  // and stored dw's block every few pixels (grouped, conv3 to conv5's weight gradients ran 1.3
-  // to 1.8x faster; grouping conv2's 72-pixel rows made it slower, its input row no longer
-  // staying in L1 across the product's column blocks).
+  // and stored dw's block every few pixels of depth (docs/BENCHMARKS.md, session 11). Grouping
+  // conv2's 72-pixel rows made it slower: its input row no longer stays in L1 across the
+  // product's column blocks.
   const int group = std::max(1, 128 / ow);
   for (int oy0 = 0; oy0 < oh; oy0 += group) {
     const int rows = std::min(group, oh - oy0);
