@@ -46,9 +46,9 @@ std::string trajectory_json(const std::vector<float>& xy) {
   for (std::size_t k = 0; k + 1 < xy.size(); k += 2) {
     if (k) out += ", ";
     out += '[';
-    out += json_number(rounded(xy[k], 100));
+    out += json_number(rounded(static_cast<double>(xy[k]), 100));
     out += ", ";
-    out += json_number(rounded(xy[k + 1], 100));
+    out += json_number(rounded(static_cast<double>(xy[k + 1]), 100));
     out += ']';
   }
   out += ']';

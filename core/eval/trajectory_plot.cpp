@@ -65,7 +65,8 @@ cv::Mat draw_trajectories(const BenchmarkResult& result, double pixels_per_m) {
     const cv::Scalar color = kPalette[i % kPalette.size()];
     std::vector<cv::Point> points;
     for (std::size_t k = 0; k + 1 < run.trajectory.size(); k += 2)
-      points.push_back(pixel(run.trajectory[k], run.trajectory[k + 1]));
+      points.push_back(pixel(static_cast<double>(run.trajectory[k]),
+                             static_cast<double>(run.trajectory[k + 1])));
     if (points.empty()) continue;
     cv::polylines(image, points, false, color, width, cv::LINE_AA, kShift);
     cv::circle(image, points.front(), mark * static_cast<int>(kSubpixel), color, 2, cv::LINE_AA,

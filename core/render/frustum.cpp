@@ -14,9 +14,9 @@ bool Frustum::intersects(const Aabb& box) const {
   if (box.empty()) return false;
   for (const Eigen::Vector4d& p : planes_) {
     // The box corner furthest along the plane's normal.
-    const double x = p.x() >= 0 ? box.max[0] : box.min[0];
-    const double y = p.y() >= 0 ? box.max[1] : box.min[1];
-    const double z = p.z() >= 0 ? box.max[2] : box.min[2];
+    const double x = static_cast<double>(p.x() >= 0 ? box.max[0] : box.min[0]);
+    const double y = static_cast<double>(p.y() >= 0 ? box.max[1] : box.min[1]);
+    const double z = static_cast<double>(p.z() >= 0 ? box.max[2] : box.min[2]);
     if (p.x() * x + p.y() * y + p.z() * z + p.w() < 0) return false;
   }
   return true;

@@ -48,7 +48,7 @@ ShadowMap::ShadowMap(int size)
 }
 
 Eigen::Matrix4d ShadowMap::light_view_projection(const std::array<float, 3>& sun, const Aabb& box) {
-  const Eigen::Vector3d back = Eigen::Vector3d(sun[0], sun[1], sun[2]).normalized();
+  const Eigen::Vector3d back = Eigen::Vector3f(sun[0], sun[1], sun[2]).cast<double>().normalized();
   // The map's up is world z unless the sun stands (nearly) overhead.
   const Eigen::Vector3d up_hint =
       std::abs(back.z()) < 0.99 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
@@ -57,8 +57,10 @@ Eigen::Matrix4d ShadowMap::light_view_projection(const std::array<float, 3>& sun
   // The box's corners in the light's frame (origin at the world's).
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
   for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d p((c & 1) ? box.max[0] : box.min[0], (c & 2) ? box.max[1] : box.min[1],
-                            (c & 4) ? box.max[2] : box.min[2]);
+    const Eigen::Vector3d p =
+        Eigen::Vector3f((c & 1) ? box.max[0] : box.min[0], (c & 2) ? box.max[1] : box.min[1],
+                        (c & 4) ? box.max[2] : box.min[2])
+            .cast<double>();
     const Eigen::Vector3d l(right.dot(p), up.dot(p), back.dot(p));
     lo = lo.cwiseMin(l);
     hi = hi.cwiseMax(l);

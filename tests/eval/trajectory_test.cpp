@@ -36,8 +36,9 @@ TEST(Trajectory, APointEveryHalfSecondFromTheStartToTheEnd) {
     // The autopilot leaves the start and moves less than 0.5 s at 20 m/s between points.
     double travelled = 0;
     for (std::size_t k = 2; k < run.trajectory.size(); k += 2) {
-      const double d = std::hypot(run.trajectory[k] - run.trajectory[k - 2],
-                                  run.trajectory[k + 1] - run.trajectory[k - 1]);
+      const double d =
+          std::hypot(static_cast<double>(run.trajectory[k] - run.trajectory[k - 2]),
+                     static_cast<double>(run.trajectory[k + 1] - run.trajectory[k - 1]));
       EXPECT_LT(d, 10.0);
       travelled += d;
     }

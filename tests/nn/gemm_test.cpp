@@ -50,8 +50,9 @@ void run_case(const Case& cs, std::mt19937& rng) {
       double want = cs.accumulate ? double(c0[at]) : (cs.bias ? double(bias[j]) : 0.0);
       double scale = std::abs(want);
       for (int p = 0; p < cs.k; ++p) {
-        const double av = cs.col_major ? a[i + static_cast<std::size_t>(p) * lda]
-                                       : a[static_cast<std::size_t>(i) * lda + p];
+        const double av =
+            static_cast<double>(cs.col_major ? a[i + static_cast<std::size_t>(p) * lda]
+                                             : a[static_cast<std::size_t>(i) * lda + p]);
         want += av * double(b[static_cast<std::size_t>(p) * ldb + j]);
         scale += std::abs(av * double(b[static_cast<std::size_t>(p) * ldb + j]));
       }
@@ -150,7 +151,8 @@ TEST(Gemm, SegmentedDepthReadsEachSegmentAtItsOffsets) {
             for (int s = 0; s < segments; ++s)
               for (int q = 0; q < depth; ++q) {
                 const float* as = a0 + s * a_stride;
-                const double av = col_major ? as[i + q * lda] : as[i * lda + q];
+                const double av =
+                    static_cast<double>(col_major ? as[i + q * lda] : as[i * lda + q]);
                 want += av * double(b0[s * b_stride + q * ldb + j]);
               }
             ASSERT_NEAR(c[i * n + j], want, 1e-4) << isa_name(isa) << " col " << col_major;

@@ -184,7 +184,7 @@ TEST(ModelTraining, ClippingBoundsTheGradientNorm) {
   EXPECT_GT(m.last_gradient_norm(), 1e-3);
   double sum = 0;
   for (std::size_t i = 0; i < m.parameters().count(); ++i) {
-    const double g = m.parameters().grads()[i];
+    const double g = static_cast<double>(m.parameters().grads()[i]);
     sum += g * g;
   }
   EXPECT_NEAR(std::sqrt(sum), 1e-3, 1e-7);

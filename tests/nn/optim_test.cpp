@@ -21,7 +21,7 @@ TEST(Adam, FollowsKerasUpdateRule) {
     const double lr_t =
         c.learning_rate * std::sqrt(1 - std::pow(c.beta2, t)) / (1 - std::pow(c.beta1, t));
     for (int i = 0; i < 2; ++i) {
-      const double gi = g[i];
+      const double gi = static_cast<double>(g[i]);
       m[i] = c.beta1 * m[i] + (1 - c.beta1) * gi;
       v[i] = c.beta2 * v[i] + (1 - c.beta2) * gi * gi;
       want[i] -= lr_t * m[i] / (std::sqrt(v[i]) + c.epsilon);

@@ -23,8 +23,9 @@ struct Shape {
 Shape shape_of(const std::vector<float>& xyz) {
   Shape s;
   for (std::size_t i = 0; i + 8 < xyz.size(); i += 9) {
-    const double ax = xyz[i], ay = xyz[i + 1], bx = xyz[i + 3], by = xyz[i + 4], cx = xyz[i + 6],
-                 cy = xyz[i + 7];
+    auto at = [&](std::size_t j) { return static_cast<double>(xyz[j]); };
+    const double ax = at(i), ay = at(i + 1), bx = at(i + 3), by = at(i + 4), cx = at(i + 6),
+                 cy = at(i + 7);
     const double a = 0.5 * ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
     s.area += a;
     s.min_area = std::min(s.min_area, a);
