@@ -52,14 +52,16 @@ MergedMesh TiledMeshBuilder::merge() const {
       }
       for (std::uint32_t i : part.indices) m.indices.push_back(base + i);
     }
-    const auto count = [&tile](Layer l) {
-      return static_cast<std::uint32_t>(tile.layers[static_cast<std::size_t>(l)].indices.size());
+    // Through a parameter, not a capture: clang 14 (Debian's, the fuzz build's) cannot capture a
+    // structured binding.
+    const auto count = [](const auto& t, Layer l) {
+      return static_cast<std::uint32_t>(t.layers[static_cast<std::size_t>(l)].indices.size());
     };
-    range.coarse = count(Layer::kCaster);
-    range.casters = range.coarse + count(Layer::kThinCaster);
-    range.solids = range.casters + count(Layer::kDetail);
-    range.sidewalks = count(Layer::kSidewalk);
-    range.paint = count(Layer::kPaint);
+    range.coarse = count(tile, Layer::kCaster);
+    range.casters = range.coarse + count(tile, Layer::kThinCaster);
+    range.solids = range.casters + count(tile, Layer::kDetail);
+    range.sidewalks = count(tile, Layer::kSidewalk);
+    range.paint = count(tile, Layer::kPaint);
     range.total = static_cast<std::uint32_t>(m.indices.size()) - range.first;
     if (range.total > 0) m.tiles.push_back(range);
   }
