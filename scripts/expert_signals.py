@@ -38,7 +38,7 @@ def _percentile(values, q):
 
 
 def expert_signals(recording, horizon=12.0, threshold=0.4):
-    frames = red = red_moving = near = near_moving = 0
+    frames = red = red_moving = 0
     braking = braking_over = stopping = stopping_over = 0
     decels, jerks = [], []
     per_hlc = {h: [0, 0] for h in ('1', '2', '3')}  # frames, hard turns
@@ -65,10 +65,6 @@ def expert_signals(recording, horizon=12.0, threshold=0.4):
             if r['traffic_light'] == '3':
                 red += 1
                 red_moving += speed[i] > 5 / 3.6
-                d = float(r.get('light_distance_m', -1))
-                if 0 <= d <= horizon:
-                    near += 1
-                    near_moving += speed[i] > 5 / 3.6
         i = 0
         while i < len(rows):
             if brake[i] <= 0:
@@ -98,8 +94,8 @@ def expert_signals(recording, horizon=12.0, threshold=0.4):
     return {
         'frames': frames, 'red_frames': red, 'red_frames_moving_share': share(red_moving, red),
         'light_distance_logged': has_distance, 'horizon_m': horizon,
-        'red_within_horizon_frames': near,
-        'red_within_horizon_moving_share': share(near_moving, near),
+        'red_within_horizon_frames': within['3'][0],
+        'red_within_horizon_moving_share': share(within['3'][1], within['3'][0]),
         'within_horizon': {name: {'frames': within[s][0],
                                   'moving_share': share(within[s][1], within[s][0]),
                                   'brake_over_threshold_share': share(within[s][2], within[s][0]),
