@@ -62,6 +62,8 @@ def test_report_holds_the_papers_tables_and_ours(uninterrupted):
         offline = data['diagnostics']['offline_test_set'][model]
         assert offline['by_hlc'] and offline['by_steer']
         assert all(s['items'] > 0 for s in offline['by_hlc'].values())
+        assert offline['by_light'] and set(offline['by_light']) <= {
+            'red, moving', 'red, standing', 'no red, moving'}
     assert 'outcome at each junction' in report and 'training town' in report
     assert not [p for _, _, files in os.walk(out) for p in files if '.tmp.' in p]
 

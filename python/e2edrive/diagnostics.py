@@ -8,7 +8,10 @@
   evaluation.json keeps per run): run, weather, time, kind, speed and place, as markdown.
 - offline_errors(checkpoint, set_dir): a trained model's offline error on a prepared set by
   high-level command and by bin of the expert's steering (mean squared and absolute steering
-  error, mean predicted and expert steering, brake error). With offline_table().
+  error, mean predicted and expert steering, brake error), and by the red-light input and speed
+  of the last frame (how often model and expert brake past the driver's threshold there: the
+  catastrophic failure most of our runs end in is a red light run at speed). With
+  offline_table().
 
     python3 -m e2edrive.diagnostics RUN/best.e2e SET      prints offline_errors as JSON
 """
@@ -19,6 +22,11 @@ import sys
 HLCS = ('follow_lane', 'left', 'right', 'straight')
 # Bins of the expert's steering (e2edrive units: 1 = 35 degrees at the inner wheel).
 STEER_BINS = ((-1.01, -0.4), (-0.4, -0.1), (-0.1, 0.1), (0.1, 0.4), (0.4, 1.01))
+# The driver applies the brake only above this (the paper's 0.4, `evaluate --brake-threshold`).
+BRAKE_THRESHOLD = 0.4
+# A frame at or above this speed counts as moving for the red-light groups.
+MOVING_KMH = 5.0
+LIGHT_GROUPS = ('red, moving', 'red, standing', 'no red, moving')
 # A run that ends within this many metres before a junction's entry ended at that junction.
 APPROACH_M = 30.0
 # A junction counts as passed once the run is this far beyond its entry.
@@ -90,10 +98,48 @@ def _bin_name(lo, hi):
     return 'steer %+.1f..%+.1f' % (max(lo, -1.0), min(hi, 1.0))
 
 
+def add_light_counts(counts, meas, pred, targets):
+    """Adds one batch to `counts` (a dict, LIGHT_GROUPS -> running counts): meas [B, S, 3]
+    (speed / 100 in km/h, speed limit / 100, red-light input; the last frame counts), pred and
+    targets [B, 3] (steer, throttle, brake)."""
+    red = meas[:, -1, 2] > 0.5
+    moving = meas[:, -1, 0] * 100.0 >= MOVING_KMH
+    for name, mask in zip(LIGHT_GROUPS, (red & moving, red & ~moving, ~red & moving)):
+        if not mask.any():
+            continue
+        p, e = pred[mask, 2], targets[mask, 2]
+        pb, eb = p > BRAKE_THRESHOLD, e > BRAKE_THRESHOLD
+        c = counts.setdefault(name, [0, 0.0, 0.0, 0, 0, 0, 0])
+        c[0] += int(mask.sum())
+        c[1] += float(p.sum())
+        c[2] += float(e.sum())
+        c[3] += int(eb.sum())
+        c[4] += int(pb.sum())
+        c[5] += int((pb == eb).sum())
+        c[6] += int((eb & ~pb).sum())
+
+
+def light_brake_stats(counts):
+    """The 'by_light' figures of add_light_counts' counts, in LIGHT_GROUPS order."""
+    out = {}
+    for name in LIGHT_GROUPS:
+        if name in counts:
+            n, p, e, eb, pb, agree, missed = counts[name]
+            out[name] = {'items': n, 'mean_predicted_brake': p / n, 'mean_expert_brake': e / n,
+                         'expert_brakes': eb / n, 'model_brakes': pb / n,
+                         'brake_agreement': agree / n, 'missed_brakes': missed / eb if eb else 0.0}
+    return out
+
+
 def offline_errors(checkpoint, set_dir, threads=2, batch_size=64):
     """{'by_hlc': {name: stats}, 'by_steer': {bin: stats}} over both splits of the set, each
     stats {'items', 'steer_mse', 'steer_mae', 'mean_predicted_steer', 'mean_expert_steer',
-    'brake_mae'}. The model sees the set as the trainer gave it (the set's red-light horizon)."""
+    'brake_mae'}, and 'by_light': {group: brake stats} for the last frame's red-light input and
+    speed (LIGHT_GROUPS), each {'items', 'mean_predicted_brake', 'mean_expert_brake',
+    'expert_brakes', 'model_brakes', 'brake_agreement', 'missed_brakes'}: the shares of items
+    whose expert or predicted brake is above BRAKE_THRESHOLD, where the two agree, and the share
+    of the expert's braking items where the model does not brake. The model sees the set as the
+    trainer gave it (the set's red-light horizon and light input)."""
     import numpy as np
 
     from .data import Dataset
@@ -101,6 +147,7 @@ def offline_errors(checkpoint, set_dir, threads=2, batch_size=64):
     model = Model.load(checkpoint, threads=threads)
     sequences = model.sequence_length > 1
     groups = {}
+    lights = {}
 
     def add(key, mask, pred, targets):
         if not mask.any():
@@ -135,6 +182,7 @@ def offline_errors(checkpoint, set_dir, threads=2, batch_size=64):
                 for lo, hi in STEER_BINS:
                     add(('by_steer', _bin_name(lo, hi)),
                         (targets[:, 0] >= lo) & (targets[:, 0] < hi), pred, targets)
+                add_light_counts(lights, meas, pred, targets)
         finally:
             data.close()
     model.close()
@@ -145,6 +193,7 @@ def offline_errors(checkpoint, set_dir, threads=2, batch_size=64):
                           'brake_mae': s[5] / s[0]}
     out['by_steer'] = {_bin_name(lo, hi): out['by_steer'][_bin_name(lo, hi)]
                        for lo, hi in STEER_BINS if _bin_name(lo, hi) in out['by_steer']}
+    out['by_light'] = light_brake_stats(lights)
     return out
 
 
@@ -157,6 +206,15 @@ def offline_table(errors):
             lines.append('| %s | %d | %.4f | %.3f | %+.3f | %+.3f | %.3f |' % (
                 key, s['items'], s['steer_mse'], s['steer_mae'], s['mean_predicted_steer'],
                 s['mean_expert_steer'], s['brake_mae']))
+    if errors.get('by_light'):
+        lines += ['', '| Last frame | Items | Mean predicted brake | Mean expert brake | Expert brakes '
+                  '| Model brakes | Agree | Expert brakes, model not |',
+                  '| --- | --- | --- | --- | --- | --- | --- | --- |']
+        for key, s in errors['by_light'].items():
+            lines.append('| %s | %d | %.3f | %.3f | %.0f%% | %.0f%% | %.0f%% | %.0f%% |' % (
+                key, s['items'], s['mean_predicted_brake'], s['mean_expert_brake'],
+                100 * s['expert_brakes'], 100 * s['model_brakes'], 100 * s['brake_agreement'],
+                100 * s['missed_brakes']))
     return '\n'.join(lines)
 
 

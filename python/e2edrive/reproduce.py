@@ -464,7 +464,7 @@ def report_markdown(report):
                       junction_table(d['junctions'][agent]), '',
                       'Training town (%s):' % c['town_train'], '',
                       junction_table(d['junctions_training_town'][agent]), '',
-                      '### %s: offline error on the test set by HLC and expert steering'
+                      '### %s: offline error on the test set by HLC, expert steering and red-light input'
                       % ROW_NAMES[agent], '', offline_table(d['offline_test_set'][agent]), '']
     times = report.get('stage_seconds') or {}
     if times:
