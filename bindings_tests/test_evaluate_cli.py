@@ -233,9 +233,13 @@ def test_failure_table_lists_severe_and_catastrophic_events_only():
                                'ego_speed_kmh': 18.04}
     evaluation = {'runs': [
         {'index': 0, 'weather': 'ClearSunset',
-         'events': [ev('lane_line_touch', 'minor', 1.0), ev('red_light_run', 'catastrophic', 9.5)]},
+         'events': [ev('lane_line_touch', 'minor', 1.0), ev('red_light_run', 'catastrophic', 9.5),
+                    dict(ev('red_light_run', 'catastrophic', 20), light_red_s=0.349),
+                    dict(ev('red_light_run', 'catastrophic', 30), light_red_s=-1)]},
         {'index': 1, 'weather': 'CloudyNoon', 'events': [ev('vehicle_collision', 'moderate', 3)]}]}
     table = failure_table(evaluation)
     assert table.splitlines()[2:] == [
-        '| 1 | ClearSunset | 9.5 | red_light_run | catastrophic | 18.0 | 1.0, -2.5 |']
+        '| 1 | ClearSunset | 9.5 | red_light_run | catastrophic | 18.0 | - | 1.0, -2.5 |',
+        '| 1 | ClearSunset | 20.0 | red_light_run | catastrophic | 18.0 | 0.35 | 1.0, -2.5 |',
+        '| 1 | ClearSunset | 30.0 | red_light_run | catastrophic | 18.0 | start | 1.0, -2.5 |']
     assert failure_table({'runs': [{'index': 0, 'weather': 'ClearNoon'}]}) == '(none)'

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """scripts/drive_trace.py CHECKPOINT SEED WEATHER [STEPS] [OUT.json] [perstep|current]: drives a
 checkpoint in town2 on the default route with 15 vehicles like the evaluation's model driver (the
-centre camera, the paper's inputs, a sequence model's steps 6 simulation steps apart, brake
-above 0.4) and writes, for every step, what it saw (speed, limit, light and its distance, the
-red-light input, HLC, distance to the junction), what it predicted and the expert's label for the
-same state. `current` gives every step of a sequence the current HLC instead of its own. An
-evaluation run's SEED and WEATHER are in its evaluation.json. Prints the end of the episode."""
+centre camera, the paper's inputs, the red-light input within the model's own horizon, a
+sequence model's steps 6 simulation steps apart, brake above 0.4) and writes, for every step,
+what it saw (speed, limit, light and its distance, the red-light input, HLC, distance to the
+junction), what it predicted and the expert's label for the same state. `current` gives every
+step of a sequence the current HLC instead of its own. An evaluation run's SEED and WEATHER are
+in its evaluation.json. Prints the end of the episode."""
 import json
 import sys
 
@@ -21,13 +22,16 @@ all_current = len(sys.argv) > 6 and sys.argv[6] == 'current'
 interval = 6
 m = Model.load(ckpt, threads=2)
 steps = m.sequence_length
+# The red-light input's horizon the model was trained with (its spec; absent: 60 m, sets of old).
+horizon = next((float(line.split()[1]) for line in m.spec.splitlines()
+                if line.startswith('red_light_horizon ')), 60.0)
 env = Env(town='town2', seed=seed, cameras=1, vehicles=15, weather=weather, route='default')
 obs, info = env.reset()
 w = env.world
 frames, feats, log = [], [], []
 for t in range(steps_max):
     me = w.measurements()
-    red = 1.0 if (me['light_state'] == 3 and 0 <= me['light_distance_m'] <= 12) else 0.0
+    red = 1.0 if (me['light_state'] == 3 and 0 <= me['light_distance_m'] <= horizon) else 0.0
     f = np.zeros(7, np.float32)
     f[0], f[1], f[2] = me['speed_kmh'] / 100, me['speed_limit_kmh'] / 100, red
     f[3 + int(me['command'])] = 1

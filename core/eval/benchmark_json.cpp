@@ -56,8 +56,8 @@ std::string trajectory_json(const std::vector<float>& xy) {
 }
 
 std::string event_json(const world::InfractionEvent& e) {
-  return JsonObject()
-      .add("kind", world::infraction_name(e.kind))
+  JsonObject o;
+  o.add("kind", world::infraction_name(e.kind))
       .add("severity", world::severity_name(e.severity))
       .add("time_s", rounded(e.time_s, 100))
       .add("step", static_cast<std::uint64_t>(e.step))
@@ -68,8 +68,10 @@ std::string event_json(const world::InfractionEvent& e) {
       .add("collision", static_cast<int>(e.collision))
       .add("impulse", rounded(e.impulse, 10))
       .add("mark_type", static_cast<int>(e.mark_type))
-      .add("lane", static_cast<int>(e.lane))
-      .str();
+      .add("lane", static_cast<int>(e.lane));
+  if (e.kind == world::InfractionKind::kRedLightRun)
+    o.add("light_red_s", rounded(e.light_red_s, 100));
+  return o.str();
 }
 
 std::string run_json(const RunResult& r) {

@@ -64,6 +64,11 @@ struct InfractionEvent {
   double impulse = 0;           // N s, collisions
   double relative_heading = 0;  // other vehicle's yaw minus the ego's, rad
   map::LaneId lane = map::kNoLane;
+  // Red-light run: how long the light had been red when the ego crossed its stop line (to one
+  // monitor step; 0: it turned red in that step), -1 when it was red before the episode began.
+  // Most of our models' red lights are run a fraction of a second after yellow (the paper's input
+  // marks red only), which this tells apart from a light ignored for seconds.
+  double light_red_s = -1;
 };
 
 struct FailureCounts {

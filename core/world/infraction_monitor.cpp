@@ -62,6 +62,7 @@ void InfractionMonitor::reset(const EgoSample& start) {
   touching_.reserve(16);
   contacts_seen_.clear();
   pending_recovery_.clear();
+  red_since_.clear();
   opposite_ = offroad_ = false;
   opposite_since_ = opposite_off_since_ = offroad_off_since_ = -1e9;
   best_progress_ = 0;
@@ -216,8 +217,14 @@ void InfractionMonitor::collisions(const EgoSample& ego, const std::vector<EgoCo
 
 void InfractionMonitor::red_lights(const EgoSample& ego, const TrafficLightController& lights) {
   const auto& all = network_.traffic_lights();
+  const bool first = red_since_.size() != all.size();
+  if (first) red_since_.assign(all.size(), kNotRed);
   for (std::size_t li = 0; li < all.size(); ++li) {
-    if (lights.state(static_cast<int>(li)) != LightState::kRed) continue;
+    if (lights.state(static_cast<int>(li)) != LightState::kRed) {
+      red_since_[li] = kNotRed;
+      continue;
+    }
+    if (red_since_[li] == kNotRed) red_since_[li] = first ? kRedBeforeStart : ego.time_s;
     for (const map::StopLine& line : all[li].stop_lines) {
       if (std::abs(line.center.x - ego.x) > 20 || std::abs(line.center.y - ego.y) > 20) continue;
       // A stop line on a road below (or above) the ego's is not the ego's to cross.
@@ -235,6 +242,7 @@ void InfractionMonitor::red_lights(const EgoSample& ego, const TrafficLightContr
       InfractionEvent e = base(ego, InfractionKind::kRedLightRun, Severity::kCatastrophic);
       e.other = static_cast<int>(li);
       e.lane = line.lane;
+      e.light_red_s = red_since_[li] == kRedBeforeStart ? -1 : ego.time_s - red_since_[li];
       emit(e);
     }
   }

@@ -94,6 +94,10 @@ class InfractionMonitor {
     double time, x, y;
   };
   std::vector<Pending> pending_recovery_;
+  // Per light, when this monitor first saw it red: kNotRed, kRedBeforeStart (red at the
+  // episode's first update) or that update's time. Empty until the first update of an episode.
+  static constexpr double kNotRed = -1, kRedBeforeStart = -2;
+  std::vector<double> red_since_;
   double best_progress_ = 0, progress_time_ = 0;
   bool stuck_reported_ = false, deviation_reported_ = false, completed_reported_ = false;
 };

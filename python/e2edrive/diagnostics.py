@@ -82,15 +82,20 @@ def junction_table(outcomes):
 
 def failure_table(evaluation, severities=('severe', 'catastrophic')):
     """Markdown: one row per event of the given severities in the runs' "events", in run order;
-    (none) when there is none."""
-    lines = ['| Run | Weather | Time s | Failure | Severity | Speed km/h | x, y m |',
-             '| --- | --- | --- | --- | --- | --- | --- |']
+    (none) when there is none. A red light run says how long the light had been red when the car
+    crossed its line ("light_red_s"; "start": red since the run began; "-": another kind, or an
+    evaluation made before the field): a car that enters on yellow crosses a fraction of a second
+    after red, one that ignores the light seconds after."""
+    lines = ['| Run | Weather | Time s | Failure | Severity | Speed km/h | Light red for s | x, y m |',
+             '| --- | --- | --- | --- | --- | --- | --- | --- |']
     for run in evaluation['runs']:
         for e in run.get('events', []):
             if e['severity'] in severities:
-                lines.append('| %d | %s | %.1f | %s | %s | %.1f | %.1f, %.1f |' % (
+                red = e.get('light_red_s')
+                red = '-' if red is None else 'start' if red < 0 else '%.2f' % red
+                lines.append('| %d | %s | %.1f | %s | %s | %.1f | %s | %.1f, %.1f |' % (
                     run['index'] + 1, run['weather'], e['time_s'], e['kind'], e['severity'],
-                    e['ego_speed_kmh'], e['x'], e['y']))
+                    e['ego_speed_kmh'], red, e['x'], e['y']))
     return '\n'.join(lines) if len(lines) > 2 else '(none)'
 
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "core/agents/autopilot.hpp"
 #include "core/agents/expert_driver.hpp"
@@ -181,7 +182,7 @@ void drive_blind(world::World& w, Autopilot& ap, InfractionKind until, int max_s
   }
 }
 
-TEST(Infractions, RunningLightsGivesARedLightRun) {
+TEST(Infractions, RunningLightsGivesARedLightRunSayingHowLongTheLightHadBeenRed) {
   world::World w;
   world::EpisodeConfig c;
   c.town = "town1";
@@ -189,12 +190,39 @@ TEST(Infractions, RunningLightsGivesARedLightRun) {
   w.reset(c);
   Autopilot ap;
   ap.reset(w);
-  drive_blind(w, ap, InfractionKind::kRedLightRun, 8000);
+  // When each light turned red, watched from outside the monitor (-1: red at the first step,
+  // which is all the monitor knows of such a light).
+  const std::size_t n = w.lights().states().size();
+  std::vector<double> red_since(n, -1);
+  std::vector<bool> seen_other(n, false);
+  for (int i = 0; i < 8000 && !w.done() && w.counters().count(InfractionKind::kRedLightRun) == 0;
+       ++i) {
+    world::VehicleControl ctl = ap.control(w);
+    ctl.throttle = w.measurements().speed_kmh < 30 ? 0.6 : 0.0;
+    ctl.brake = 0;
+    w.step(ctl);
+    for (std::size_t li = 0; li < n; ++li) {
+      const bool red = w.lights().state(static_cast<int>(li)) == world::LightState::kRed;
+      if (!red) {
+        seen_other[li] = true;
+        red_since[li] = -1;
+      } else if (i > 0 && seen_other[li] && red_since[li] < 0) {
+        red_since[li] = w.measurements().time_s;
+      }
+    }
+  }
   ASSERT_GE(w.counters().count(InfractionKind::kRedLightRun), 1);
   for (const auto& e : w.events()) {
     if (e.kind != InfractionKind::kRedLightRun) continue;
     EXPECT_EQ(e.severity, world::Severity::kCatastrophic);
-    EXPECT_GE(e.other, 0);
+    ASSERT_GE(e.other, 0);
+    const double since = red_since[static_cast<std::size_t>(e.other)];
+    if (since < 0) {
+      EXPECT_EQ(e.light_red_s, -1);  // red since the episode began
+    } else {
+      EXPECT_NEAR(e.light_red_s, e.time_s - since, w.config().control_dt + 1e-9);
+      EXPECT_GE(e.light_red_s, 0);
+    }
   }
 }
 

@@ -28,8 +28,13 @@ BenchmarkResult two_runs() {
       e.severity = world::Severity::kCatastrophic;
       e.time_s = 12.3456;
       e.ego_speed_kmh = 27.46;
+      e.light_red_s = 0.3499;
       b.runs.push_back(r);
       b.runs.back().events.push_back(e);
+      world::InfractionEvent touch;
+      touch.kind = world::InfractionKind::kLaneLineTouch;
+      touch.severity = world::Severity::kMinor;
+      b.runs.back().events.push_back(touch);
       continue;
     }
     b.runs.push_back(r);
@@ -52,12 +57,14 @@ TEST(BenchmarkJson, HoldsTheRunsAndTheSummaryAsEvaluateWritesThem) {
   const data::JsonValue& first = stuck.at("trajectory", "").items[0];
   EXPECT_EQ(first.items[0].text, "-1.64");
   EXPECT_EQ(first.items[1].text, "154.86");
-  ASSERT_EQ(stuck.at("events", "").items.size(), 1u);
+  ASSERT_EQ(stuck.at("events", "").items.size(), 2u);
   const data::JsonValue& e = stuck.at("events", "").items[0];
   EXPECT_EQ(e.at("kind", "").as_string(""), "red_light_run");
   EXPECT_EQ(e.at("severity", "").as_string(""), "catastrophic");
   EXPECT_EQ(e.at("time_s", "").text, "12.35");
   EXPECT_EQ(e.at("ego_speed_kmh", "").text, "27.5");
+  EXPECT_EQ(e.at("light_red_s", "").text, "0.35");  // red-light runs only
+  EXPECT_FALSE(stuck.at("events", "").items[1].has("light_red_s"));
   const data::JsonValue& s = v.at("summary", "");
   EXPECT_EQ(s.at("runs", "").as_int(""), 2);
   EXPECT_EQ(s.at("completions", "").as_int(""), 1);
