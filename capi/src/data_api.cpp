@@ -141,6 +141,7 @@ e2e_prepare_params_t default_prepare_params() {
   p.keyframe_copies = o.keyframe_copies;
   p.keyframe_change = o.keyframe_change;
   p.light_input = static_cast<std::int32_t>(o.light_input);
+  p.brake_copies = o.brake_copies;
   return p;
 }
 
@@ -234,6 +235,7 @@ E2E_API e2e_status_t e2e_prepare_run(const char* recording_dir, const e2e_prepar
     o.start_windows = p.start_windows != 0;
     o.keyframe_copies = p.keyframe_copies;
     o.keyframe_change = p.keyframe_change;
+    o.brake_copies = p.brake_copies;
     if (p.light_input != 0 && p.light_input != 1)
       fail(ErrorCode::kInvalidArg, "prepare: light_input must be 0 (red) or 1 (not green), got " +
                                        std::to_string(p.light_input));

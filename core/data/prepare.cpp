@@ -66,6 +66,7 @@ void validate(const PrepareOptions& o) {
           "prepare: sequence interval must be 1..100");
   require(o.keyframe_copies >= 0 && o.keyframe_copies <= 10,
           "prepare: keyframe copies must be 0..10");
+  require(o.brake_copies >= 0 && o.brake_copies <= 10, "prepare: brake copies must be 0..10");
   require(std::isfinite(o.keyframe_change) && o.keyframe_change >= 0 && o.keyframe_change <= 2,
           "prepare: keyframe change must be in 0..2");
   require(std::isfinite(o.red_light_horizon_m) && o.red_light_horizon_m >= 0 &&
@@ -206,7 +207,8 @@ std::vector<std::pair<std::size_t, std::size_t>> observations(const std::vector<
 std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
                                            const std::vector<EpisodeRecord>& episodes,
                                            const PrepareOptions& o,
-                                           std::int64_t* keyframes = nullptr) {
+                                           std::int64_t* keyframes = nullptr,
+                                           std::int64_t* braking = nullptr) {
   std::vector<std::pair<std::size_t, std::size_t>> groups;
   if (o.per_camera_balance) {
     for (std::size_t i = 0; i < items.size(); ++i) groups.emplace_back(i, i + 1);
@@ -226,18 +228,24 @@ std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
     // A keyframe escapes the downsampling: the change points most worth learning (pulling away
     // at a green light, braking for a red one) are often at a standstill or on a straight road.
     const bool keyframe = is_keyframe(episodes, k, o);
+    const bool brakes = o.brake_copies > 0 && row.brake > kBrakeCopiesThreshold &&
+                        std::abs(row.speed_kmh) >= kStationaryKmh;
     if (!keyframe && std::abs(row.speed_kmh) < kStationaryKmh &&
         unit(item_hash(o.seed, kStationary, k, 0)) >= o.stationary_keep)
       continue;
     const double steer =
         o.per_camera_balance ? std::abs(static_cast<double>(k.steer)) : std::abs(row.steer);
-    if (!keyframe && steer < o.small_steer &&
+    if (!keyframe && !brakes && steer < o.small_steer &&
         unit(item_hash(o.seed, kSmallSteer, k, 0)) >= o.small_steer_keep)
       continue;
     int copies = steer > o.large_steer ? 1 + o.large_steer_copies : 1;
     if (keyframe) {
       copies += o.keyframe_copies;
       if (keyframes != nullptr) ++*keyframes;
+    }
+    if (brakes) {
+      copies += o.brake_copies;
+      if (braking != nullptr) ++*braking;
     }
     for (int c = 0; c < copies; ++c) kept.push_back(g);
   }
@@ -317,7 +325,8 @@ PrepareResult prepare_training_set(const std::string& recording_dir, const Prepa
 
   std::vector<IndexItem> samples = camera_items(episodes, is_train, o, 1);
   result.small_steer_share_before = small_share(samples, episodes, o);
-  samples = balance_and_augment(std::move(samples), episodes, o);
+  samples =
+      balance_and_augment(std::move(samples), episodes, o, nullptr, &result.braking_observations);
   result.small_steer_share_after = small_share(samples, episodes, o);
   std::vector<IndexItem> sequences =
       balance_and_augment(camera_items(episodes, is_train, o, o.sequence_length), episodes, o,
@@ -359,6 +368,7 @@ PrepareResult prepare_training_set(const std::string& recording_dir, const Prepa
                                   .add("start_windows", o.start_windows)
                                   .add("keyframe_copies", o.keyframe_copies)
                                   .add("keyframe_change", o.keyframe_change)
+                                  .add("brake_copies", o.brake_copies)
                                   .str();
   const render::CameraSpec& cam = episodes.front().meta.cameras.front();
   const std::string summary = prepare_result_json(result);
@@ -391,6 +401,7 @@ std::string prepare_result_json(const PrepareResult& r) {
       .add("small_steer_share_before", r.small_steer_share_before)
       .add("small_steer_share_after", r.small_steer_share_after)
       .add("keyframe_windows", r.keyframe_windows)
+      .add("braking_observations", r.braking_observations)
       .add("skipped_episodes", r.bad.skipped_episodes)
       .add("skipped_rows", r.bad.skipped_rows)
       .add("skipped_frames", r.bad.skipped_frames)

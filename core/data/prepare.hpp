@@ -11,7 +11,8 @@
 //    large_steer_copies duplicates; an observation's camera samples are kept or dropped together;
 //    CNN-LSTM windows whose expert label changes from the window's previous step by more than
 //    keyframe_change are kept whatever their speed and steering, with keyframe_copies duplicates
-//    more (off by default);
+//    more (off by default); observations where the expert brakes past the driver's threshold
+//    while moving are kept likewise, with brake_copies duplicates more (off by default);
 // 5. junction HLC balance: left, right and straight observations are each downsampled to the
 //    count of the rarest of them that occurs;
 // 6. one augmented copy per sample with a transform drawn at random (id and seed in the index; the
@@ -73,7 +74,15 @@ struct PrepareOptions {
   // model's own driving (Wen et al., 2020; 2021 weight such change points up). 0: off.
   int keyframe_copies = 0;
   double keyframe_change = 0.1;
+  // Braking at speed (CNN and CNN-LSTM): an observation whose expert brake is above
+  // kBrakeCopiesThreshold (the model driver's 0.4) while it moves at kStationaryKmh or more is
+  // kept whatever its steering and gets brake_copies extra copies. Such frames are about 1% of a
+  // recording and mostly on straight roads, where the small-steer downsampling drops 70% of them;
+  // a model that rarely sees them does not slow down for a lower limit or a light ahead. 0: off.
+  int brake_copies = 0;
 };
+
+inline constexpr double kBrakeCopiesThreshold = 0.4;
 
 struct PrepareResult {
   std::int64_t train_samples = 0, val_samples = 0, train_sequences = 0, val_sequences = 0;
@@ -84,6 +93,8 @@ struct PrepareResult {
   double small_steer_share_before = 0, small_steer_share_after = 0;
   // CNN-LSTM windows (observations, before copies) that count as keyframes.
   std::int64_t keyframe_windows = 0;
+  // Observations (before copies) that brake_copies copied: the expert braking while moving.
+  std::int64_t braking_observations = 0;
   BadDataReport bad;
 };
 

@@ -508,7 +508,8 @@ class PrepareParams(C.Structure):
                 ('seed', C.c_uint64), ('skip_bad', C.c_int32), ('threads', C.c_int32),
                 ('red_light_horizon_m', C.c_double), ('per_camera_balance', C.c_int32),
                 ('start_windows', C.c_int32), ('keyframe_copies', C.c_int32),
-                ('keyframe_change', C.c_double), ('light_input', C.c_int32)]
+                ('keyframe_change', C.c_double), ('light_input', C.c_int32),
+                ('brake_copies', C.c_int32)]
 
 
 class DatasetParams(C.Structure):

@@ -136,7 +136,7 @@ _PREPARE_FIELDS = {
     'train_share': float, 'sequence_length': int, 'sequence_interval': int, 'seed': int,
     'skip_bad': bool, 'threads': int, 'red_light_horizon_m': float,
     'per_camera_balance': bool, 'start_windows': bool, 'keyframe_copies': int,
-    'keyframe_change': float, 'light_input': _light_input,
+    'keyframe_change': float, 'light_input': _light_input, 'brake_copies': int,
 }
 
 

@@ -11,6 +11,7 @@
 #include "core/base/error.hpp"
 #include "core/base/file_read.hpp"
 #include "core/data/json_text.hpp"
+#include "core/data/recording_stats.hpp"
 #include "core/data/training_set.hpp"
 #include "tests/dataset/synthetic_recording.hpp"
 
@@ -388,6 +389,69 @@ TEST(Prepare, KeyframeWindowsAreCopiedAndKept) {
   EXPECT_LT(kept.size(), before.size());
 }
 
+// Braking at speed: an observation whose expert brakes past the driver's 0.4 while moving gets
+// brake_copies extra copies (CNN samples and CNN-LSTM windows alike) and escapes the small-steer
+// downsampling; braking at a standstill and every other observation are unchanged.
+TEST(Prepare, BrakingAtSpeedIsCopiedAndKept) {
+  testing::SyntheticOptions so;
+  so.braking_share = 0.2;
+  const std::string rec = write_synthetic_recording(fresh_dir("rec"), so);
+  PrepareOptions o;
+  o.augment = false;
+  o.small_steer_keep = o.stationary_keep = 1;
+  o.large_steer_copies = 0;
+  o.balance_hlc = false;
+  o.include_noisy = true;
+  const Prepared plain = prepare(o, rec);
+  EXPECT_EQ(plain.result.braking_observations, 0);
+  o.brake_copies = 2;
+  o.out.clear();
+  const Prepared boosted = prepare(o, rec);
+
+  auto brakes_moving = [&](const IndexItem& it) {
+    const LogRow& row = row_of(*plain.loaded, it, it.rows.size() - 1);
+    return row.brake > kBrakeCopiesThreshold && std::abs(row.speed_kmh) >= kStationaryKmh;
+  };
+  using Key = std::tuple<int, int, std::size_t>;  // episode, camera, target row
+  for (const bool sequences : {false, true}) {
+    const auto& before = sequences ? plain.loaded->sequences : plain.loaded->samples;
+    const auto& after = sequences ? boosted.loaded->sequences : boosted.loaded->samples;
+    std::map<Key, int> count;
+    for (const IndexItem& it : after) ++count[{it.episode, it.camera, it.rows.back()}];
+    std::int64_t braking = 0, others = 0;
+    for (const IndexItem& it : before) {
+      const bool b = brakes_moving(it);
+      EXPECT_EQ(count.at({it.episode, it.camera, it.rows.back()}), b ? 3 : 1);
+      if (camera_of(*plain.loaded, it) == "center") (b ? braking : others) += 1;
+    }
+    EXPECT_GT(braking, 0);
+    EXPECT_GT(others, 0);
+    if (!sequences) {
+      EXPECT_EQ(boosted.result.braking_observations, braking);
+    }
+  }
+  const JsonValue v = parse_json(read_file(boosted.set + "/set.json"), "set.json");
+  EXPECT_EQ(v.at("options", "").at("brake_copies", "").as_int(""), 2);
+  EXPECT_EQ(v.at("summary", "").at("braking_observations", "").as_int(""),
+            boosted.result.braking_observations);
+
+  // With every small-steer observation dropped, the braking ones among them stay.
+  o.small_steer_keep = 0;
+  o.brake_copies = 1;
+  o.out.clear();
+  const Prepared strict = prepare(o, rec);
+  std::set<Key> kept;
+  for (const IndexItem& it : strict.loaded->samples)
+    kept.insert({it.episode, it.camera, it.rows.back()});
+  std::size_t small_braking = 0;
+  for (const IndexItem& it : plain.loaded->samples) {
+    if (!brakes_moving(it)) continue;
+    EXPECT_TRUE(kept.count({it.episode, it.camera, it.rows.back()}));
+    small_braking += std::abs(row_of(*plain.loaded, it, it.rows.size() - 1).steer) < kSmall;
+  }
+  EXPECT_GT(small_braking, 0u);
+}
+
 TEST(Prepare, BadOptionsNameTheSetting) {
   PrepareOptions o;
   o.out = fresh_dir("bad");
@@ -406,6 +470,14 @@ TEST(Prepare, BadOptionsNameTheSetting) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("keyframe copies"), std::string::npos);
+  }
+  o.keyframe_copies = 0;
+  o.brake_copies = -1;
+  try {
+    prepare_training_set(write_synthetic_recording(fresh_dir("rec")), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("brake copies"), std::string::npos);
   }
 }
 

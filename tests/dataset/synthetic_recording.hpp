@@ -28,6 +28,9 @@ struct SyntheticOptions {
   double small_steer_share = 0.7;  // frames with |steer| < 0.02
   double stationary_share = 0.1;
   double noisy_share = 0.1;
+  // Frames whose expert brakes (brake 0.5 to 1, throttle 0); drawn only when above 0, so that
+  // recordings without braking stay as they were.
+  double braking_share = 0;
   std::uint64_t seed = 1;
 };
 
@@ -63,6 +66,10 @@ inline std::string write_synthetic_recording(const std::string& dir,
       row.weather = e % 2 ? "CloudyNoon" : "ClearNoon";
       row.steer = r.chance(o.small_steer_share) ? r.uniform(-0.02, 0.02) : r.uniform(-0.6, 0.6);
       row.throttle = r.uniform(0, 1);
+      if (o.braking_share > 0 && r.chance(o.braking_share)) {
+        row.brake = r.uniform(0.5, 1);
+        row.throttle = 0;
+      }
       row.speed_kmh = r.chance(o.stationary_share) ? 0.0 : r.uniform(5, 40);
       row.speed_limit_kmh = 30;
       row.traffic_light = static_cast<int>(r.index(4));

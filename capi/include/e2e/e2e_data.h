@@ -110,6 +110,8 @@ typedef struct e2e_prepare_params {
   /* Appended later in ABI 2.x: */
   int32_t light_input; /* lights the red-light input marks: 0 (default) red, the paper's;
                           1 red and yellow (the expert stops on both); stored in set.json */
+  int32_t brake_copies; /* default 0: extra copies of observations where the expert brakes past
+                           0.4 while moving (kept whatever their steering) */
 } e2e_prepare_params_t;
 
 E2E_API e2e_status_t e2e_prepare_default_params(e2e_prepare_params_t* params);

@@ -49,6 +49,9 @@ def register(sub):
     p.add_argument('--keyframe-change', type=float, default=None, metavar='D',
                    help='the change in steer, throttle or brake that makes a keyframe '
                         '(default 0.1)')
+    p.add_argument('--brake-copies', type=int, default=0, metavar='N',
+                   help='extra copies of observations where the expert brakes past 0.4 while '
+                        'moving (kept whatever their steering; default 0: off)')
     p.add_argument('--no-hlc-balance', action='store_true')
     p.add_argument('--stationary-keep', type=float, default=0.2, metavar='P')
     p.add_argument('--train-share', type=float, default=0.7, metavar='P',
@@ -77,6 +80,8 @@ def _check(args):
         raise UsageError('--keyframe-copies must be 0..10, got %d' % args.keyframe_copies)
     if args.keyframe_change is not None and not 0.0 <= args.keyframe_change <= 2.0:
         raise UsageError('--keyframe-change must be in 0..2, got %g' % args.keyframe_change)
+    if not 0 <= args.brake_copies <= 10:
+        raise UsageError('--brake-copies must be 0..10, got %d' % args.brake_copies)
 
 
 def run(args):
@@ -92,7 +97,8 @@ def run(args):
                 red_light_horizon_m=args.red_light_horizon, light_input=args.light_input,
                 per_camera_balance=args.per_camera_balance,
                 start_windows=not args.no_start_windows,
-                keyframe_copies=args.keyframe_copies, keyframe_change=args.keyframe_change)
+                keyframe_copies=args.keyframe_copies, keyframe_change=args.keyframe_change,
+                brake_copies=args.brake_copies)
     if args.json:
         print(json.dumps(r))
     else:
