@@ -25,13 +25,15 @@ steps = m.sequence_length
 # The red-light input's horizon the model was trained with (its spec; absent: 60 m, sets of old).
 horizon = next((float(line.split()[1]) for line in m.spec.splitlines()
                 if line.startswith('red_light_horizon ')), 60.0)
+# The lights it marks: red (3), and yellow (2) too for a spec saying `light_input not_green`.
+marked = (2, 3) if 'light_input not_green' in m.spec.splitlines() else (3,)
 env = Env(town='town2', seed=seed, cameras=1, vehicles=15, weather=weather, route='default')
 obs, info = env.reset()
 w = env.world
 frames, feats, log = [], [], []
 for t in range(steps_max):
     me = w.measurements()
-    red = 1.0 if (me['light_state'] == 3 and 0 <= me['light_distance_m'] <= horizon) else 0.0
+    red = 1.0 if (me['light_state'] in marked and 0 <= me['light_distance_m'] <= horizon) else 0.0
     f = np.zeros(7, np.float32)
     f[0], f[1], f[2] = me['speed_kmh'] / 100, me['speed_limit_kmh'] / 100, red
     f[3 + int(me['command'])] = 1

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "core/nn/model/driving_inputs.hpp"
 #include "core/nn/model/model.hpp"
 #include "core/world/measurements.hpp"
 #include "core/world/vehicle_control.hpp"
@@ -32,8 +33,8 @@
 namespace e2e::agents {
 
 struct ModelDriverOptions {
-  double brake_threshold = 0.4;  // brake only above this predicted brake
-  int sequence_interval = 3;     // control steps between the frames of a sequence
+  double brake_threshold = nn::kPaperBrakeThreshold;  // brake only above this predicted brake
+  int sequence_interval = 3;  // control steps between the frames of a sequence
   // The model's kernels. 0: one thread, measured fastest on the 2-core machine: one frame per
   // step is too little work to share, and the software rasteriser wants the other core (two
   // threads ran 2 to 5 times slower there). Give a count to use more.

@@ -228,7 +228,7 @@ std::vector<IndexItem> balance_and_augment(std::vector<IndexItem> items,
     // A keyframe escapes the downsampling: the change points most worth learning (pulling away
     // at a green light, braking for a red one) are often at a standstill or on a straight road.
     const bool keyframe = is_keyframe(episodes, k, o);
-    const bool brakes = o.brake_copies > 0 && row.brake > kBrakeCopiesThreshold &&
+    const bool brakes = o.brake_copies > 0 && row.brake > nn::kPaperBrakeThreshold &&
                         std::abs(row.speed_kmh) >= kStationaryKmh;
     if (!keyframe && std::abs(row.speed_kmh) < kStationaryKmh &&
         unit(item_hash(o.seed, kStationary, k, 0)) >= o.stationary_keep)

@@ -75,14 +75,12 @@ struct PrepareOptions {
   int keyframe_copies = 0;
   double keyframe_change = 0.1;
   // Braking at speed (CNN and CNN-LSTM): an observation whose expert brake is above
-  // kBrakeCopiesThreshold (the model driver's 0.4) while it moves at kStationaryKmh or more is
+  // nn::kPaperBrakeThreshold (the model driver's 0.4) while it moves at kStationaryKmh or more is
   // kept whatever its steering and gets brake_copies extra copies. Such frames are about 1% of a
   // recording and mostly on straight roads, where the small-steer downsampling drops 70% of them;
   // a model that rarely sees them does not slow down for a lower limit or a light ahead. 0: off.
   int brake_copies = 0;
 };
-
-inline constexpr double kBrakeCopiesThreshold = 0.4;
 
 struct PrepareResult {
   std::int64_t train_samples = 0, val_samples = 0, train_sequences = 0, val_sequences = 0;

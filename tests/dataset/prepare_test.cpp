@@ -41,6 +41,18 @@ Prepared prepare(PrepareOptions o = {}, const std::string& recording = {}) {
   return p;
 }
 
+// Every observation once, as recorded: no augmentation, downsampling, copies or HLC balance, and
+// noisy frames in, so that a test sees exactly what its own option adds.
+PrepareOptions keep_everything() {
+  PrepareOptions o;
+  o.augment = false;
+  o.small_steer_keep = o.stationary_keep = 1;
+  o.large_steer_copies = 0;
+  o.balance_hlc = false;
+  o.include_noisy = true;
+  return o;
+}
+
 const LogRow& row_of(const TrainingSet& s, const IndexItem& it, std::size_t k) {
   return s.episodes[static_cast<std::size_t>(it.episode)].rows[it.rows[k]];
 }
@@ -214,12 +226,7 @@ TEST(Prepare, SequencesAreFiveFramesThreeApartInOneEpisode) {
 
 // The model driver's first steps after a reset repeat the first frame; the set has such windows.
 TEST(Prepare, SequencesStartAtTheFirstFrameAsTheDriverSeesThem) {
-  PrepareOptions o;
-  o.augment = false;
-  o.small_steer_keep = o.stationary_keep = 1;
-  o.large_steer_copies = 0;
-  o.balance_hlc = false;
-  o.include_noisy = true;
+  PrepareOptions o = keep_everything();
   const Prepared p = prepare(o);
   std::set<std::size_t> targets;  // of episode 0, centre camera
   for (const IndexItem& it : p.loaded->sequences) {
@@ -340,12 +347,7 @@ bool window_changes(const TrainingSet& s, const IndexItem& it, double change) {
 }
 
 TEST(Prepare, KeyframeWindowsAreCopiedAndKept) {
-  PrepareOptions o;
-  o.augment = false;
-  o.small_steer_keep = o.stationary_keep = 1;
-  o.large_steer_copies = 0;
-  o.balance_hlc = false;
-  o.include_noisy = true;
+  PrepareOptions o = keep_everything();
   const Prepared plain = prepare(o);
   EXPECT_EQ(plain.result.keyframe_windows, 0);
   o.keyframe_copies = 2;
@@ -396,12 +398,7 @@ TEST(Prepare, BrakingAtSpeedIsCopiedAndKept) {
   testing::SyntheticOptions so;
   so.braking_share = 0.2;
   const std::string rec = write_synthetic_recording(fresh_dir("rec"), so);
-  PrepareOptions o;
-  o.augment = false;
-  o.small_steer_keep = o.stationary_keep = 1;
-  o.large_steer_copies = 0;
-  o.balance_hlc = false;
-  o.include_noisy = true;
+  PrepareOptions o = keep_everything();
   const Prepared plain = prepare(o, rec);
   EXPECT_EQ(plain.result.braking_observations, 0);
   o.brake_copies = 2;
@@ -410,7 +407,7 @@ TEST(Prepare, BrakingAtSpeedIsCopiedAndKept) {
 
   auto brakes_moving = [&](const IndexItem& it) {
     const LogRow& row = row_of(*plain.loaded, it, it.rows.size() - 1);
-    return row.brake > kBrakeCopiesThreshold && std::abs(row.speed_kmh) >= kStationaryKmh;
+    return row.brake > nn::kPaperBrakeThreshold && std::abs(row.speed_kmh) >= kStationaryKmh;
   };
   using Key = std::tuple<int, int, std::size_t>;  // episode, camera, target row
   for (const bool sequences : {false, true}) {

@@ -20,6 +20,8 @@ inline constexpr int kRecordedRedLight = 3;     // log.csv traffic_light value o
 // unknown distance (< 0) is outside every horizon. The training set stores its horizon and the
 // checkpoint's spec carries it, so the model driver gives the input the model was trained on.
 inline constexpr double kPaperRedLightHorizonM = 12.0;
+// The driver applies the brake only when the model predicts more than this (the paper's code).
+inline constexpr double kPaperBrakeThreshold = 0.4;
 inline bool red_light_input(bool red, double distance_m, double horizon_m) {
   return red && (horizon_m <= 0 || (distance_m >= 0 && distance_m <= horizon_m));
 }
