@@ -112,7 +112,8 @@ def test_bench_epoch_reports_an_epoch_and_its_parts(tiny):
     out = json.loads(r.stdout)
     assert set(out) == {'epoch_s', 'data_s', 'forward_s', 'backward_s', 'optimizer_s',
                         'validation_s', 'train_items', 'val_items', 'items_per_s', 'model',
-                        'shared_frames', 'pixel_cache', 'threads', 'cpu', 'isa'}
+                        'shared_frames', 'exact_validation', 'pixel_cache', 'threads', 'cpu',
+                        'isa'}
     assert out['epoch_s'] > 0 and out['forward_s'] > 0 and out['backward_s'] > 0
     assert out['forward_s'] + out['backward_s'] + out['validation_s'] <= out['epoch_s'] * 1.01
     assert out['isa'] in ('avx512', 'avx2', 'portable') and out['cpu']
@@ -124,6 +125,9 @@ def test_bench_epoch_reports_an_epoch_and_its_parts(tiny):
     assert os.path.isfile(os.path.join(tiny['set'], 'pixels.cache'))
     r = cli('bench', 'epoch', '--data', str(tiny['root'] / 'nothing'), '--json')
     assert r.returncode == 2 and 'set.json' in r.stderr
+    r = cli('bench', 'epoch', '--data', tiny['set'], '--model', 'cnn_lstm', '--exact-validation',
+            '--json')
+    assert r.returncode == 2 and '--shared-frames' in r.stderr
 
 
 def test_api_history_and_test_loss(tiny, tmp_path):
@@ -150,6 +154,19 @@ def test_sequence_models_train_on_sequences(tiny, tmp_path):
         summary = json.load(f)['summary']
     assert r['train_items'] == summary['train_sequences']
     assert r['val_items'] == summary['val_sequences']
+
+
+def test_exact_validation_reaches_the_engine(tiny, tmp_path):
+    # The shared validation is named in the run's identity; exact_validation=True leaves it out
+    # and validates every window as test_loss scores it.
+    runs, exact = str(tmp_path / 'runs'), str(tmp_path / 'exact')
+    fit(tiny, runs, model=TINY_LSTM, epochs=1, max_batches=0)
+    r = fit(tiny, exact, model=TINY_LSTM, epochs=1, max_batches=0, exact_validation=True)
+    identity = lambda run: json.load(open(os.path.join(run, 'train.json')))['identity']
+    assert identity(runs)['validation'] == 'augmented windows in runs of 8'
+    assert 'validation' not in identity(exact)
+    val = offline_loss(r['best'], tiny['set'], split='val', threads=2)
+    assert val['loss'] == pytest.approx(r['best_val_loss'], rel=1e-5)
 
 
 def test_cancel_mid_epoch_then_resume_equals_an_uninterrupted_run(tiny, tmp_path):

@@ -36,6 +36,7 @@ e2e_train_params_t default_train_params() {
   p.pixel_cache = c.pixel_cache;
   p.init_all = c.init_all;
   p.freeze_features = c.freeze_features;
+  p.exact_validation = c.exact_validation;
   return p;
 }
 
@@ -85,6 +86,7 @@ E2E_API e2e_status_t e2e_train_run(const e2e_train_params_t* params, e2e_train_r
     c.pixel_cache = p.pixel_cache != 0;
     c.init_all = p.init_all != 0;
     c.freeze_features = p.freeze_features != 0;
+    c.exact_validation = p.exact_validation != 0;
     const e2e::train::TrainResult r =
         e2e::train::train_model(c, e2e::capi::progress_bridge(p.progress, p.progress_user));
     e2e_train_result_t v{};

@@ -30,7 +30,7 @@ OutputLosses evaluate_split(nn::Model& model, const std::shared_ptr<const data::
   ro.shuffle = false;
   ro.threads = options.reader_threads;
   ro.shared_frames = options.shared_frames && ro.sequences;
-  ro.exact_augmentation = true;
+  ro.exact_augmentation = options.exact_augmentation;
   ro.pixel_cache = options.pixel_cache;
   check_model_fits(model, *set);
   data::BatchReader reader(set, ro);

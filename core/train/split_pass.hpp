@@ -19,9 +19,14 @@ struct SplitPassOptions {
   int batch_size = 64;
   int reader_threads = 0;
   std::int64_t max_batches = 0;  // 0: the whole split
-  // A sequence model on shared frames (BatchReaderOptions::shared_frames with exact
-  // augmentation): the same loss as the plain pass, to rounding, with fewer frame passes.
+  // A sequence model on shared frames (BatchReaderOptions::shared_frames): fewer frame passes.
+  // With exact_augmentation every augmented window keeps its own augmentation: the plain pass's
+  // loss, to rounding, but an augmented window shares no frame (half of a set's windows are
+  // augmented copies). Without it the augmented windows of a run of neighbours take the run's
+  // first window's augmentation, as in training, and share their frames too: the same windows
+  // and targets, a fixed (unshuffled, the same every pass) draw of their augmentations.
   bool shared_frames = false;
+  bool exact_augmentation = true;
   std::shared_ptr<const data::PixelCache> pixel_cache;  // the set's decoded images, if any
 };
 

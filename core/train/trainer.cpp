@@ -92,7 +92,8 @@ void warm_start(nn::Model& model, const std::string& path, bool all) {
 // still resumes. The thread counts are left out (they change only rounding) and so is the epoch
 // count (a finished run can be extended).
 std::map<std::string, std::string> run_identity(const TrainConfig& c, const nn::Model& model,
-                                                const data::TrainingSet& set) {
+                                                const data::TrainingSet& set,
+                                                bool exact_validation) {
   const std::string_view file =
       model.spec().sequence > 1 ? data::kSequencesFile : data::kSamplesFile;
   char crc[16];
@@ -109,7 +110,11 @@ std::map<std::string, std::string> run_identity(const TrainConfig& c, const nn::
   if (!c.init_from.empty()) identity["init_from"] = init_identity(c.init_from);
   if (!c.init_from.empty() && c.init_all) identity["init_all"] = "1";
   if (c.freeze_features) identity["freeze_features"] = "1";
-  if (c.shared_frames && model.spec().sequence > 1) identity["shared_frames"] = "runs of 8";
+  if (c.shared_frames && model.spec().sequence > 1) {
+    identity["shared_frames"] = "runs of 8";
+    // Only the shared validation names it: the runs made before it resume as they were.
+    if (!exact_validation) identity["validation"] = "augmented windows in runs of 8";
+  }
   return identity;
 }
 
@@ -158,6 +163,8 @@ class Run {
   RunState state_;
   std::vector<EpochRow> history_;
   bool resumed_ = false;
+  // TrainConfig::exact_validation, or the run's own when it began before the choice existed.
+  bool exact_validation_ = false;
   int epochs_run_ = 0;
   TrainResult times_;  // only its *_s parts: where this call's time went
   // Progress in batches, training and validation: per epoch, done (of the run) and done when
@@ -220,13 +227,21 @@ void Run::open_or_resume() {
   require(train_items > 0, c_.set_dir + ": the train split has no " + kind);
   require(val_items > 0,
           c_.set_dir + ": the val split has no " + kind + " (validation picks the best epoch)");
-  const auto identity = run_identity(c_, *model_, *set_);
+  exact_validation_ = c_.exact_validation;
+  auto identity = run_identity(c_, *model_, *set_, exact_validation_);
   if (fs::exists(layout_.train_json())) {
     if (!c_.resume)
       fail(ErrorCode::kInvalidArg, layout_.train_json() +
                                        ": the folder already holds a training run; resume it "
                                        "(--resume) or choose another output folder");
     state_ = parse_run_state(read_file(layout_.train_json()), layout_.train_json());
+    // A shared-frame run from before the shared validation validated exactly: it goes on so,
+    // so that every epoch of its history (and its best epoch) is measured the same way.
+    if (state_.identity.count("shared_frames") != 0 && state_.identity.count("validation") == 0 &&
+        identity.count("validation") != 0) {
+      exact_validation_ = true;
+      identity.erase("validation");
+    }
     const std::string diff = identity_difference(state_.identity, identity);
     if (!diff.empty())
       fail(ErrorCode::kInvalidArg,
@@ -341,6 +356,7 @@ OutputLosses Run::validate(int epoch) {
   vo.reader_threads = c_.reader_threads;
   vo.max_batches = c_.max_batches;
   vo.shared_frames = c_.shared_frames;
+  vo.exact_augmentation = exact_validation_;
   vo.pixel_cache = pixels_;
   return evaluate_split(*model_, set_, vo, [&](std::int64_t done, std::int64_t batches) {
     batch_done("epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " validating " +

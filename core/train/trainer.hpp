@@ -46,6 +46,11 @@ struct TrainConfig {
   // of the medium set it reached a lower validation loss than plain sampling after 2 epochs
   // (0.0419 against 0.0434) in a third of the time (docs/TRAIN.md). No effect on a CNN.
   bool shared_frames = true;
+  // With shared_frames: validate every augmented window with its own augmentation (the plain
+  // pass's loss) instead of its run's (false, the default: augmented windows share frames too,
+  // which takes about half of a CNN-LSTM validation pass away; docs/TRAIN.md). Part of the run's
+  // identity; a run begun before the choice existed keeps the exact validation it began with.
+  bool exact_validation = false;
   // Decode the set's images once into SET/pixels.cache (data/pixel_cache.hpp) and read them from
   // there in every epoch: the same batches, less work for the cores the model shares. Not part
   // of the run's identity (it changes no result).

@@ -574,7 +574,7 @@ class TrainParams(C.Structure):
                 ('progress', PROGRESS_FN), ('progress_user', C.c_void_p),
                 ('init_from', C.c_char_p), ('shared_frames', C.c_int32),
                 ('pixel_cache', C.c_int32), ('init_all', C.c_int32),
-                ('freeze_features', C.c_int32)]
+                ('freeze_features', C.c_int32), ('exact_validation', C.c_int32)]
 
 
 class TrainResult(C.Structure):

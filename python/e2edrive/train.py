@@ -93,14 +93,15 @@ def plot_history(run_dir, path=None):
 def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
           reader_threads=0, resume=False, patience=0, learning_rate=1e-3, clip_norm=0.0,
           max_batches=0, init_from=None, init_all=False, shared_frames=True, pixel_cache=False,
-          freeze_features=False, progress=None, on_epoch=None):
+          freeze_features=False, exact_validation=False, progress=None, on_epoch=None):
     """Trains `model` ('cnn', 'cnn_lstm' or a spec text) on the training set `data` into the run
     folder `out`. progress(done, total, message) after every batch (done/total in training and
     validation batches of the run) -> truthy cancels; on_epoch(epoch, epochs, summary) after each
     committed epoch. init_from: a checkpoint whose convolutional layers (with init_all, every
     layer of the same name and shape: a fine-tune) a new run starts from. freeze_features: only
     the head (from the first concat, dense or lstm on) trains; the convolutional feature extractor
-    keeps its starting weights. Ctrl-C cancels cleanly and raises KeyboardInterrupt; the run stays
+    keeps its starting weights. exact_validation: with shared_frames, every augmented window
+    validates with its own augmentation (the plain pass's loss) instead of its run's. Ctrl-C cancels cleanly and raises KeyboardInterrupt; the run stays
     resumable. Returns a dict:
     epochs_completed, epochs_run, best_epoch, best_val_loss, stopped_early, finished, resumed,
     train_items, val_items, items_per_s, elapsed_s, best (path), history (one dict per epoch)."""
@@ -123,6 +124,7 @@ def train(data, model='cnn', out='run', epochs=100, batch=32, seed=0, threads=0,
         raise ValueError('init_all needs init_from (the checkpoint to fine-tune)')
     p.init_all = int(bool(init_all))
     p.freeze_features = int(bool(freeze_features))
+    p.exact_validation = int(bool(exact_validation))
     r = _capi.TrainResult()
     r.struct_size = C.sizeof(r)
     callback = _TrainCallback(progress, os.fspath(out), on_epoch)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/base/atomic_file.hpp"
 #include "core/base/error.hpp"
 #include "core/nn/io/checkpoint.hpp"
@@ -133,6 +135,33 @@ TEST(SplitPass, SharedFramesGiveThePlainPassLoss) {
   for (int k = 0; k < 3; ++k)
     EXPECT_NEAR(shared.per_output()[k], plain.per_output()[k], 1e-5 * plain.per_output()[k] + 1e-9)
         << k;
+}
+
+// Validation as training draws it: a run's augmented windows take its first window's
+// augmentation and share frames, so the pass runs fewer frames than the exact one, over the same
+// windows, and gives the same loss every time (an unshuffled, fixed draw).
+TEST(SplitPass, RunAugmentationSharesTheAugmentedWindowsFramesToo) {
+  nn::ModelOptions o;
+  o.threads = 2;
+  nn::Model m(nn::resolve_model_spec(testing::kSetLstm), o);
+  const std::shared_ptr<const data::TrainingSet> set = data::load_training_set(testing::tiny_set());
+  SplitPassOptions po;
+  po.batch_size = 8;
+  po.shared_frames = true;
+  const auto conv_flops = [&] { return m.layer_profile()[1].forward_flops; };
+  m.set_profiling(true);
+  const OutputLosses exact = evaluate_split(m, set, po, {});
+  const double exact_flops = conv_flops();
+  po.exact_augmentation = false;
+  m.set_profiling(true);
+  const OutputLosses runs = evaluate_split(m, set, po, {});
+  EXPECT_LT(conv_flops(), 0.8 * exact_flops);
+  const OutputLosses again = evaluate_split(m, set, po, {});
+  EXPECT_EQ(runs.items(), exact.items());
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(std::isfinite(runs.per_output()[k])) << k;
+    EXPECT_EQ(again.per_output()[k], runs.per_output()[k]) << k;
+  }
 }
 
 }  // namespace

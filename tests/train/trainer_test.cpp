@@ -459,6 +459,40 @@ TEST(Trainer, SharedFramesTrainTheSequenceModel) {
   EXPECT_THROW(train_model(plain), Error);
 }
 
+// The shared validation is part of a run's identity, and a run begun with exact validation
+// (as every shared-frame run before the choice existed) goes on validating exactly when resumed
+// with the defaults: its history is that of a run validated exactly throughout.
+TEST(Trainer, ARunKeepsTheValidationItBeganWith) {
+  const std::string whole = fresh_dir("whole"), cut = fresh_dir("cut"), runs = fresh_dir("runs");
+  TrainConfig exact = tiny_config(whole, kSetLstm);
+  exact.epochs = 2;
+  exact.exact_validation = true;
+  train_model(exact);
+  TrainConfig first = exact;
+  first.out_dir = cut;
+  first.epochs = 1;
+  const double exact_loss = train_model(first).best_val_loss;
+  EXPECT_THROW((void)train_json(cut).at("identity", cut).at("validation", cut), Error);
+  TrainConfig later = tiny_config(cut, kSetLstm);  // exact_validation false: the default
+  later.epochs = 2;
+  later.resume = true;
+  train_model(later);
+  expect_same_runs(whole, cut, 2);
+
+  TrainConfig shared = tiny_config(runs, kSetLstm);
+  shared.epochs = 1;
+  const double shared_loss = train_model(shared).best_val_loss;
+  EXPECT_EQ(train_json(runs).at("identity", runs).at("validation", runs).as_string(runs),
+            "augmented windows in runs of 8");
+  // The same weights after epoch 1, validated over the same windows with other augmentations.
+  EXPECT_NE(shared_loss, exact_loss);
+  TrainConfig to_exact = shared;
+  to_exact.resume = true;
+  to_exact.epochs = 2;
+  to_exact.exact_validation = true;
+  EXPECT_THROW(train_model(to_exact), Error);
+}
+
 TEST(Trainer, ThePixelCacheTrainsTheSameWeights) {
   for (const std::string& spec : {kSetCnn, kSetLstm}) {
     const std::string plain = fresh_dir("plain"), cached = fresh_dir("cached");

@@ -55,6 +55,11 @@ typedef struct e2e_train_params {
   int32_t freeze_features; /* default 0; 1: the feature extractor (the layers before the first
                               concat, dense or lstm) keeps its starting weights (init_from's)
                               and only the head trains */
+  int32_t exact_validation; /* default 0: with shared_frames, the augmented windows of a run of
+                               neighbours validate with the run's first window's augmentation and
+                               share their frames (about half a validation pass less); 1: each
+                               with its own (the plain pass's loss). A run begun before this field
+                               keeps the exact validation it began with (docs/TRAIN.md) */
 } e2e_train_params_t;
 
 typedef struct e2e_train_result {

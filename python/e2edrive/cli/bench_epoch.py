@@ -3,7 +3,8 @@
 Trains the model for one epoch on the set (into a temporary run folder, removed afterwards):
 the whole training split, then the validation split, as `./e2e train` does it. JSON:
 {"epoch_s", "data_s", "forward_s", "backward_s", "optimizer_s", "validation_s", "train_items",
-"val_items", "items_per_s", "model", "shared_frames", "pixel_cache", "threads", "cpu", "isa"}: data_s is the
+"val_items", "items_per_s", "model", "shared_frames", "exact_validation", "pixel_cache", "threads",
+"cpu", "isa"}: data_s is the
 time the trainer waited for the reader's batches (decoding that did not overlap the model's
 work), forward_s (with the loss), backward_s and optimizer_s the model's step, validation_s the
 validation pass. --max-batches N cuts both splits to N batches for a quick figure."""
@@ -24,6 +25,9 @@ def register(kinds):
     q.add_argument('--threads', type=int, default=0, help='model threads (0: all cores)')
     q.add_argument('--shared-frames', action='store_true',
                    help='cnn_lstm: runs of neighbouring windows, each frame once')
+    q.add_argument('--exact-validation', action='store_true',
+                   help="with --shared-frames: every augmented window validated with its own "
+                        "augmentation, not its run's (as ./e2e train --exact-validation)")
     q.add_argument('--pixel-cache', action='store_true',
                    help="read the set's decoded images from SET/pixels.cache (built first if "
                         'missing; its build is not timed)')
@@ -40,6 +44,9 @@ def run(args):
         raise UsageError('--batch must be positive, --threads and --max-batches not negative')
     if args.shared_frames and args.model != 'cnn_lstm':
         raise UsageError('--shared-frames is for --model cnn_lstm')
+    if args.exact_validation and not args.shared_frames:
+        raise UsageError('--exact-validation is for --shared-frames (plain windows always '
+                         'validate exactly)')
     from .. import cpu_name, nn_isa
     from ..train import train
     out = tempfile.mkdtemp(prefix='e2e_bench_epoch_')
@@ -49,7 +56,8 @@ def run(args):
                   batch=args.batch, threads=args.threads, max_batches=1, pixel_cache=True)
         r = train(args.data, model=args.model, out=os.path.join(out, 'run'), epochs=1,
                   batch=args.batch, threads=args.threads, max_batches=args.max_batches,
-                  shared_frames=args.shared_frames, pixel_cache=args.pixel_cache)
+                  shared_frames=args.shared_frames, pixel_cache=args.pixel_cache,
+                  exact_validation=args.exact_validation)
     finally:
         shutil.rmtree(out, ignore_errors=True)
     t = r['time_s']
@@ -57,7 +65,8 @@ def run(args):
               'backward_s': t['backward'], 'optimizer_s': t['optimizer'],
               'validation_s': t['validation'], 'train_items': r['train_items'],
               'val_items': r['val_items'], 'items_per_s': r['items_per_s'], 'model': args.model,
-              'shared_frames': bool(args.shared_frames), 'pixel_cache': bool(args.pixel_cache),
+              'shared_frames': bool(args.shared_frames),
+              'exact_validation': bool(args.exact_validation), 'pixel_cache': bool(args.pixel_cache),
               'threads': args.threads or os.cpu_count(), 'cpu': cpu_name(), 'isa': nn_isa()}
     print('bench epoch: %s on %s, %s kernels' % (args.model, result['cpu'], result['isa']),
           file=sys.stderr)

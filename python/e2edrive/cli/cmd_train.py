@@ -56,6 +56,11 @@ def register(sub):
                    help='cnn_lstm: train on runs of neighbouring windows, each distinct frame '
                         'through the convolutions once (about 3x fewer CNN passes; the '
                         'default); --no-shared-frames: every window on its own')
+    p.add_argument('--exact-validation', action='store_true',
+                   help='cnn_lstm on shared frames: validate every augmented window with its '
+                        "own augmentation (the plain pass's loss) instead of its run's, which "
+                        'lets augmented windows share frames too (about half a validation pass '
+                        'less; the default)')
     p.add_argument('--pixel-cache', action='store_true',
                    help="decode the set's images once into SET/pixels.cache (about 160 KB per "
                         'frame on disk) and read them from there in every epoch')
@@ -113,7 +118,8 @@ def run(args):
                        clip_norm=args.clip_norm, max_batches=args.max_batches,
                        init_from=args.init_from, init_all=args.init_all,
                        freeze_features=args.freeze_features, shared_frames=args.shared_frames,
-                       pixel_cache=args.pixel_cache, progress=bar,
+                       pixel_cache=args.pixel_cache, exact_validation=args.exact_validation,
+                       progress=bar,
                        on_epoch=on_epoch)
     finally:
         bar.finish()
