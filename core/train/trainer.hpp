@@ -48,7 +48,7 @@ struct TrainConfig {
   bool shared_frames = true;
   // With shared_frames: validate every augmented window with its own augmentation (the plain
   // pass's loss) instead of its run's (false, the default: augmented windows share frames too,
-  // which takes about half of a CNN-LSTM validation pass away; docs/TRAIN.md). Part of the run's
+  // which takes about a third of a CNN-LSTM validation pass away; docs/TRAIN.md). Part of the run's
   // identity; a run begun before the choice existed keeps the exact validation it began with.
   bool exact_validation = false;
   // Decode the set's images once into SET/pixels.cache (data/pixel_cache.hpp) and read them from

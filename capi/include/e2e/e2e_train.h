@@ -57,7 +57,7 @@ typedef struct e2e_train_params {
                               and only the head trains */
   int32_t exact_validation; /* default 0: with shared_frames, the augmented windows of a run of
                                neighbours validate with the run's first window's augmentation and
-                               share their frames (about half a validation pass less); 1: each
+                               share their frames (about a third of a validation pass less); 1: each
                                with its own (the plain pass's loss). A run begun before this field
                                keeps the exact validation it began with (docs/TRAIN.md) */
 } e2e_train_params_t;

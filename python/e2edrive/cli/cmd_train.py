@@ -59,8 +59,8 @@ def register(sub):
     p.add_argument('--exact-validation', action='store_true',
                    help='cnn_lstm on shared frames: validate every augmented window with its '
                         "own augmentation (the plain pass's loss) instead of its run's, which "
-                        'lets augmented windows share frames too (about half a validation pass '
-                        'less; the default)')
+                        'lets augmented windows share frames too (about a third of a validation '
+                        'pass less; the default)')
     p.add_argument('--pixel-cache', action='store_true',
                    help="decode the set's images once into SET/pixels.cache (about 160 KB per "
                         'frame on disk) and read them from there in every epoch')
