@@ -163,8 +163,6 @@ class Run {
   RunState state_;
   std::vector<EpochRow> history_;
   bool resumed_ = false;
-  // TrainConfig::exact_validation, or the run's own when it began before the choice existed.
-  bool exact_validation_ = false;
   int epochs_run_ = 0;
   TrainResult times_;  // only its *_s parts: where this call's time went
   // Progress in batches, training and validation: per epoch, done (of the run) and done when
@@ -227,21 +225,20 @@ void Run::open_or_resume() {
   require(train_items > 0, c_.set_dir + ": the train split has no " + kind);
   require(val_items > 0,
           c_.set_dir + ": the val split has no " + kind + " (validation picks the best epoch)");
-  exact_validation_ = c_.exact_validation;
-  auto identity = run_identity(c_, *model_, *set_, exact_validation_);
-  if (fs::exists(layout_.train_json())) {
+  const bool resuming = fs::exists(layout_.train_json());
+  if (resuming) {
     if (!c_.resume)
       fail(ErrorCode::kInvalidArg, layout_.train_json() +
                                        ": the folder already holds a training run; resume it "
                                        "(--resume) or choose another output folder");
     state_ = parse_run_state(read_file(layout_.train_json()), layout_.train_json());
-    // A shared-frame run from before the shared validation validated exactly: it goes on so,
-    // so that every epoch of its history (and its best epoch) is measured the same way.
-    if (state_.identity.count("shared_frames") != 0 && state_.identity.count("validation") == 0 &&
-        identity.count("validation") != 0) {
-      exact_validation_ = true;
-      identity.erase("validation");
-    }
+  }
+  // A shared-frame run from before the shared validation validated exactly: it goes on so, so
+  // that every epoch of its history (and its best epoch) is measured the same way.
+  const bool began_exact = resuming && state_.identity.count("shared_frames") != 0 &&
+                           state_.identity.count("validation") == 0;
+  const auto identity = run_identity(c_, *model_, *set_, c_.exact_validation || began_exact);
+  if (resuming) {
     const std::string diff = identity_difference(state_.identity, identity);
     if (!diff.empty())
       fail(ErrorCode::kInvalidArg,
@@ -356,7 +353,8 @@ OutputLosses Run::validate(int epoch) {
   vo.reader_threads = c_.reader_threads;
   vo.max_batches = c_.max_batches;
   vo.shared_frames = c_.shared_frames;
-  vo.exact_augmentation = exact_validation_;
+  // The run's identity names the shared validation (run_identity); without it, exact.
+  vo.exact_augmentation = state_.identity.count("validation") == 0;
   vo.pixel_cache = pixels_;
   return evaluate_split(*model_, set_, vo, [&](std::int64_t done, std::int64_t batches) {
     batch_done("epoch " + std::to_string(epoch) + "/" + std::to_string(c_.epochs) + " validating " +

@@ -112,28 +112,39 @@ TEST(TestLoss, CancelAndBadInput) {
 namespace e2e::train {
 namespace {
 
+// The val split's pass with `po` and the convolution's work in it: the model's profile says how
+// many frames the pass ran.
+struct ProfiledPass {
+  OutputLosses losses;
+  double conv_flops;
+};
+ProfiledPass profiled_pass(nn::Model& m, const SplitPassOptions& po) {
+  m.set_profiling(true);
+  OutputLosses losses = evaluate_split(m, data::load_training_set(testing::tiny_set()), po, {});
+  return {std::move(losses), m.layer_profile()[1].forward_flops};
+}
+
+nn::ModelOptions two_threads() {
+  nn::ModelOptions o;
+  o.threads = 2;
+  return o;
+}
+
 // Validation on shared frames: each frame through the convolutions once, augmented windows on
 // their own, so the pass sees exactly the plain pass's inputs.
 TEST(SplitPass, SharedFramesGiveThePlainPassLoss) {
-  nn::ModelOptions o;
-  o.threads = 2;
-  nn::Model m(nn::resolve_model_spec(testing::kSetLstm), o);
-  const std::shared_ptr<const data::TrainingSet> set = data::load_training_set(testing::tiny_set());
+  nn::Model m(nn::resolve_model_spec(testing::kSetLstm), two_threads());
   SplitPassOptions po;
   po.batch_size = 8;
-  // The convolution's work (the model's profile) says how many frames each pass ran.
-  const auto conv_flops = [&] { return m.layer_profile()[1].forward_flops; };
-  m.set_profiling(true);
-  const OutputLosses plain = evaluate_split(m, set, po, {});
-  const double plain_flops = conv_flops();
-  m.set_profiling(true);
+  const ProfiledPass plain = profiled_pass(m, po);
   po.shared_frames = true;
-  const OutputLosses shared = evaluate_split(m, set, po, {});
-  EXPECT_LT(conv_flops(), 0.8 * plain_flops);
-  ASSERT_GT(plain.items(), 8);
-  EXPECT_EQ(shared.items(), plain.items());
+  const ProfiledPass shared = profiled_pass(m, po);
+  EXPECT_LT(shared.conv_flops, 0.8 * plain.conv_flops);
+  ASSERT_GT(plain.losses.items(), 8);
+  EXPECT_EQ(shared.losses.items(), plain.losses.items());
   for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR(shared.per_output()[k], plain.per_output()[k], 1e-5 * plain.per_output()[k] + 1e-9)
+    EXPECT_NEAR(shared.losses.per_output()[k], plain.losses.per_output()[k],
+                1e-5 * plain.losses.per_output()[k] + 1e-9)
         << k;
 }
 
@@ -141,26 +152,19 @@ TEST(SplitPass, SharedFramesGiveThePlainPassLoss) {
 // augmentation and share frames, so the pass runs fewer frames than the exact one, over the same
 // windows, and gives the same loss every time (an unshuffled, fixed draw).
 TEST(SplitPass, RunAugmentationSharesTheAugmentedWindowsFramesToo) {
-  nn::ModelOptions o;
-  o.threads = 2;
-  nn::Model m(nn::resolve_model_spec(testing::kSetLstm), o);
-  const std::shared_ptr<const data::TrainingSet> set = data::load_training_set(testing::tiny_set());
+  nn::Model m(nn::resolve_model_spec(testing::kSetLstm), two_threads());
   SplitPassOptions po;
   po.batch_size = 8;
   po.shared_frames = true;
-  const auto conv_flops = [&] { return m.layer_profile()[1].forward_flops; };
-  m.set_profiling(true);
-  const OutputLosses exact = evaluate_split(m, set, po, {});
-  const double exact_flops = conv_flops();
+  const ProfiledPass exact = profiled_pass(m, po);
   po.exact_augmentation = false;
-  m.set_profiling(true);
-  const OutputLosses runs = evaluate_split(m, set, po, {});
-  EXPECT_LT(conv_flops(), 0.8 * exact_flops);
-  const OutputLosses again = evaluate_split(m, set, po, {});
-  EXPECT_EQ(runs.items(), exact.items());
+  const ProfiledPass runs = profiled_pass(m, po);
+  EXPECT_LT(runs.conv_flops, 0.8 * exact.conv_flops);
+  const ProfiledPass again = profiled_pass(m, po);
+  EXPECT_EQ(runs.losses.items(), exact.losses.items());
   for (int k = 0; k < 3; ++k) {
-    EXPECT_TRUE(std::isfinite(runs.per_output()[k])) << k;
-    EXPECT_EQ(again.per_output()[k], runs.per_output()[k]) << k;
+    EXPECT_TRUE(std::isfinite(runs.losses.per_output()[k])) << k;
+    EXPECT_EQ(again.losses.per_output()[k], runs.losses.per_output()[k]) << k;
   }
 }
 
